@@ -1,0 +1,97 @@
+# utahgl conformance suite: scenes rendered by utahgl and by Mesa's libOSMesa, compared by the
+# runner. Needs PkgConfig::OSMESA and OpenImageIO::OpenImageIO (found at the top level).
+#
+#   conformance-mesa     the scenes on Mesa, built against the system's <GL/gl.h> only
+#   conformance-utahgl   the same scenes on utahgl (only when the target utahgl exists)
+#   conformance-runner   renders on both, compares, prints a table, writes an HTML report
+#
+#   ctest -L conformance                   one test per scene, conformance.<scene>
+#   cmake --build . --target conformance-report     all scenes, report in <build>/conformance
+#   cmake --build . --target conformance-selfcheck  Mesa llvmpipe against Mesa softpipe
+
+set(CONFORMANCE_SCENES
+    scenes/registry.c
+    scenes/shapes.c
+    scenes/lighting.c
+    scenes/material.c
+    scenes/shading.c
+    scenes/primitives.c
+    scenes/transform.c
+    scenes/clipping.c
+    scenes/depth.c
+    scenes/raster.c
+    scenes/readback.c
+    scenes/formats.c)
+
+# The reference driver: never utahgl's headers. glViewport is wrapped so that the driver can
+# emulate UTAHGL_DEBUG_SUBPIXEL_SHIFT (see driver.c), used to validate the runner Mesa-on-Mesa.
+add_executable(conformance-mesa driver.c ${CONFORMANCE_SCENES})
+target_compile_definitions(conformance-mesa PRIVATE CONFORMANCE_MESA=1)
+target_link_libraries(conformance-mesa PRIVATE PkgConfig::OSMESA m)
+target_link_options(conformance-mesa PRIVATE -Wl,--wrap=glViewport)
+
+if(TARGET utahgl)
+  add_executable(conformance-utahgl driver.c ${CONFORMANCE_SCENES})
+  target_include_directories(conformance-utahgl BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(conformance-utahgl PRIVATE utahgl m)
+endif()
+
+# The runner uses OpenImageIO; the drivers must not (it could pull in a system libGL). Debian
+# 12's OpenImageIOTargets.cmake lists /usr/include/opencv4 (from libopencv-dev, not installed)
+# in the interface of OpenImageIO::OpenImageIO, which makes generation fail; the pkg-config
+# module has no such problem, so it is preferred.
+pkg_check_modules(CONFORMANCE_OIIO IMPORTED_TARGET OpenImageIO)
+add_executable(conformance-runner runner.cpp)
+if(CONFORMANCE_OIIO_FOUND)
+  target_link_libraries(conformance-runner PRIVATE PkgConfig::CONFORMANCE_OIIO)
+else()
+  target_link_libraries(conformance-runner PRIVATE OpenImageIO::OpenImageIO)
+endif()
+
+# A wrapper that runs the Mesa driver on softpipe, as a stand-in for utahgl in the self-check.
+file(
+  GENERATE
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/conformance-softpipe
+  CONTENT "#!/bin/sh\nGALLIUM_DRIVER=softpipe exec \"$<TARGET_FILE:conformance-mesa>\" \"$@\"\n"
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ
+                   WORLD_EXECUTE)
+
+# The scene list, kept in scenes.txt; conformance.scene-list checks it matches --list.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/scenes.txt)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/scenes.txt CONFORMANCE_SCENE_NAMES REGEX "^[a-z0-9_]+$")
+
+set(_drivers $<TARGET_FILE:conformance-mesa>)
+if(TARGET utahgl)
+  list(APPEND _drivers $<TARGET_FILE:conformance-utahgl>)
+endif()
+add_test(NAME conformance.scene-list
+         COMMAND ${CMAKE_COMMAND} -DLIST=${CMAKE_CURRENT_SOURCE_DIR}/scenes.txt
+                 "-DDRIVERS=${_drivers}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scene_list.cmake)
+set_tests_properties(conformance.scene-list PROPERTIES LABELS conformance)
+
+set(CONFORMANCE_OUT ${CMAKE_BINARY_DIR}/conformance)
+add_custom_target(
+  conformance-selfcheck
+  COMMAND conformance-runner --utahgl ${CMAKE_CURRENT_BINARY_DIR}/conformance-softpipe --mesa
+          $<TARGET_FILE:conformance-mesa> --out ${CONFORMANCE_OUT}/selfcheck --all --report
+  DEPENDS conformance-runner conformance-mesa
+  USES_TERMINAL
+  COMMENT "Conformance runner validated on Mesa alone: llvmpipe (reference) vs softpipe")
+
+if(TARGET utahgl)
+  foreach(_scene IN LISTS CONFORMANCE_SCENE_NAMES)
+    add_test(NAME conformance.${_scene}
+             COMMAND conformance-runner --utahgl $<TARGET_FILE:conformance-utahgl> --mesa
+                     $<TARGET_FILE:conformance-mesa> --out ${CONFORMANCE_OUT}/tests --scene
+                     ${_scene})
+    set_tests_properties(conformance.${_scene} PROPERTIES LABELS conformance TIMEOUT 120)
+  endforeach()
+  add_custom_target(
+    conformance-report
+    COMMAND conformance-runner --utahgl $<TARGET_FILE:conformance-utahgl> --mesa
+            $<TARGET_FILE:conformance-mesa> --out ${CONFORMANCE_OUT} --all --report
+    DEPENDS conformance-runner conformance-mesa conformance-utahgl
+    USES_TERMINAL
+    COMMENT "Conformance report: ${CONFORMANCE_OUT}/index.html")
+endif()

@@ -1,0 +1,194 @@
+// §6.1: state queries, enables, errors, strings, hints, Flush and Finish.
+#include <array>
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "api/entry.h"
+#include "framebuffer/framebuffer.h"
+#include "state/color_material.h"
+
+namespace utahgl::api {
+namespace {
+
+enum Kind { kBool, kInt, kFloat, kNormalized };
+
+// One queried value: up to 16 components, kept in double until converted.
+struct Value {
+  Kind kind = kInt;
+  int count = 0;
+  std::array<double, 16> v{};
+
+  void add(double x) { v[count++] = x; }
+  void add(bool x) { add(x ? 1.0 : 0.0); }
+  void add(int x) { add(static_cast<double>(x)); }
+  void add(GLenum x) { add(static_cast<double>(x)); }
+  void add(float x) { add(static_cast<double>(x)); }
+  template <int N, typename T, glm::qualifier Q>
+  void add(const glm::vec<N, T, Q>& x) {
+    for (int i = 0; i < N; ++i) add(x[i]);
+  }
+  void add(const glm::mat4& m) {
+    for (int i = 0; i < 16; ++i) add(glm::value_ptr(m)[i]);
+  }
+  template <typename T, size_t N>
+  void add(const std::array<T, N>& a) {
+    for (const T& x : a) add(x);
+  }
+};
+
+int depth_bits(const Context& c) {
+  return c.draw_framebuffer ? c.draw_framebuffer->depth.bits : 0;
+}
+
+int alpha_bits(const Context& c) {
+  if (!c.draw_framebuffer) return 0;
+  const ColorFormat f = c.draw_framebuffer->color.format;
+  return f == ColorFormat::kRGB8 || f == ColorFormat::kBGR8 ? 0 : 8;
+}
+
+bool capability(const Context& c, GLenum cap, bool& on) {
+  switch (cap) {
+#define UTAHGL_CAP(name, field, dirty) \
+  case name:                           \
+    on = c.field;                      \
+    return true;
+#include "state/capabilities.inc"
+#undef UTAHGL_CAP
+    default: return false;
+  }
+}
+
+// Fills `out` for pname; false when the name is unknown.
+bool lookup(const Context& c, GLenum pname, Value& out) {
+  if (bool on; capability(c, pname, on)) {
+    out.kind = kBool;
+    out.add(on);
+    return true;
+  }
+  switch (pname) {
+#define UTAHGL_GET(name, k, expr) \
+  case name:                      \
+    out.kind = k;                 \
+    out.add(expr);                \
+    return true;
+#include "state/get_table.inc"
+#undef UTAHGL_GET
+    default: return false;
+  }
+}
+
+// §6.1.2: the conversions between the queried type and the stored one.
+GLint to_int(const Value& val, double x) {
+  if (val.kind == kNormalized) {
+    const double m = (4294967295.0 * x - 1.0) / 2.0;
+    return m >= 2147483647.0 ? 2147483647 : m <= -2147483648.0 ? -2147483647 - 1 : GLint(m);
+  }
+  const double r = std::nearbyint(x);
+  return r >= 2147483647.0 ? 2147483647 : r <= -2147483648.0 ? -2147483647 - 1 : GLint(r);
+}
+
+template <typename T>
+T convert(const Value& val, double x) {
+  if constexpr (std::is_same_v<T, GLboolean>)
+    return x != 0.0 ? GL_TRUE : GL_FALSE;
+  else if constexpr (std::is_same_v<T, GLint>)
+    return to_int(val, x);
+  else
+    return static_cast<T>(x);
+}
+
+template <typename T>
+void get(GLenum pname, T* params) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  Value val;
+  if (reject(*ctx, !lookup(*ctx, pname, val), GL_INVALID_ENUM)) return;
+  if (!params) return;
+  for (int i = 0; i < val.count; ++i) params[i] = convert<T>(val, val.v[i]);
+}
+
+bool set_capability(Context& ctx, GLenum cap, bool on) {
+  switch (cap) {
+#define UTAHGL_CAP(name, field, dirty_bits) \
+  case name:                                \
+    ctx.field = on;                         \
+    ctx.dirty |= dirty_bits;                \
+    return true;
+#include "state/capabilities.inc"
+#undef UTAHGL_CAP
+    default: return false;
+  }
+}
+
+void enable(GLenum cap, bool on) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  if (reject(*ctx, !set_capability(*ctx, cap, on), GL_INVALID_ENUM)) return;
+  // §2.14.3: enabling colour material takes the current colour at once.
+  if (cap == GL_COLOR_MATERIAL && on) apply_color_material(ctx->lighting, ctx->current.color);
+}
+
+GLenum* hint_target(Context& ctx, GLenum target) {
+  HintState& h = ctx.hints;
+  switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: return &h.perspective_correction_hint;
+    case GL_POINT_SMOOTH_HINT: return &h.point_smooth_hint;
+    case GL_LINE_SMOOTH_HINT: return &h.line_smooth_hint;
+    case GL_POLYGON_SMOOTH_HINT: return &h.polygon_smooth_hint;
+    case GL_FOG_HINT: return &h.fog_hint;
+    default: return nullptr;
+  }
+}
+
+}  // namespace
+}  // namespace utahgl::api
+
+using namespace utahgl;
+using namespace utahgl::api;
+
+UTAHGL_EXPORT void APIENTRY glEnable(GLenum cap) { enable(cap, true); }
+UTAHGL_EXPORT void APIENTRY glDisable(GLenum cap) { enable(cap, false); }
+
+UTAHGL_EXPORT GLboolean APIENTRY glIsEnabled(GLenum cap) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx, GL_FALSE);
+  bool on = false;
+  if (reject(*ctx, !capability(*ctx, cap, on), GL_INVALID_ENUM)) return GL_FALSE;
+  return on ? GL_TRUE : GL_FALSE;
+}
+
+UTAHGL_EXPORT void APIENTRY glGetBooleanv(GLenum p, GLboolean* v) { get(p, v); }
+UTAHGL_EXPORT void APIENTRY glGetIntegerv(GLenum p, GLint* v) { get(p, v); }
+UTAHGL_EXPORT void APIENTRY glGetFloatv(GLenum p, GLfloat* v) { get(p, v); }
+UTAHGL_EXPORT void APIENTRY glGetDoublev(GLenum p, GLdouble* v) { get(p, v); }
+
+UTAHGL_EXPORT GLenum APIENTRY glGetError(void) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx, 0);
+  const GLenum e = ctx->error;
+  ctx->error = GL_NO_ERROR;
+  return e;
+}
+
+UTAHGL_EXPORT const GLubyte* APIENTRY glGetString(GLenum name) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx, nullptr);
+  const char* s = nullptr;
+  switch (name) {
+    case GL_VENDOR: s = "utahgl"; break;
+    case GL_RENDERER: s = "utahgl (CPU, fixed function)"; break;
+    // §6.1.11: "<major>.<minor> <vendor information>": what is really there.
+    case GL_VERSION: s = "1.0 utahgl 0.1.0 (partial GL 1.5, see the README support matrix)"; break;
+    case GL_EXTENSIONS: s = ""; break;
+    default: record_error(*ctx, GL_INVALID_ENUM); return nullptr;
+  }
+  return reinterpret_cast<const GLubyte*>(s);
+}
+
+UTAHGL_EXPORT void APIENTRY glHint(GLenum target, GLenum mode) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  GLenum* h = hint_target(*ctx, target);
+  const bool known_mode = mode == GL_FASTEST || mode == GL_NICEST || mode == GL_DONT_CARE;
+  if (reject(*ctx, !h || !known_mode, GL_INVALID_ENUM)) return;
+  *h = mode;
+}
+
+// Rendering is complete when each command returns, so both only validate.
+UTAHGL_EXPORT void APIENTRY glFlush(void) { UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx); }
+UTAHGL_EXPORT void APIENTRY glFinish(void) { UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx); }

@@ -1,0 +1,18 @@
+// §3.5.1: polygon facing and culling.
+#include "api/entry.h"
+
+using namespace utahgl;
+using namespace utahgl::api;
+
+UTAHGL_EXPORT void APIENTRY glCullFace(GLenum mode) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  const bool known = mode == GL_FRONT || mode == GL_BACK || mode == GL_FRONT_AND_BACK;
+  if (reject(*ctx, !known, GL_INVALID_ENUM)) return;
+  ctx->polygon.cull_face_mode = mode;
+}
+
+UTAHGL_EXPORT void APIENTRY glFrontFace(GLenum mode) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  if (reject(*ctx, mode != GL_CW && mode != GL_CCW, GL_INVALID_ENUM)) return;
+  ctx->polygon.front_face = mode;
+}

@@ -1,0 +1,159 @@
+// §2.6-2.8: Begin/End and the vertex commands, current values.
+#include "api/entry.h"
+#include "api/variants.h"
+#include "geometry/pipeline.h"
+#include "state/color_material.h"
+
+namespace utahgl::api {
+namespace {
+
+bool valid_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }
+
+template <int N, typename T>
+void vertex(const T* v) {
+  UTAHGL_CONTEXT(ctx);
+  if (!ctx->begin_end.inside) return;  // §2.7: undefined outside Begin/End; ignored
+  glm::vec4 p(0.0f, 0.0f, 0.0f, 1.0f);
+  for (int i = 0; i < N; ++i) p[i] = plain(v[i]);
+  VertexBatch& b = ctx->begin_end.batch;
+  const CurrentState& cur = ctx->current;
+  b.position.push_back(p);
+  b.normal.push_back(cur.normal);
+  b.color.push_back(cur.color);
+  b.texture_coords.push_back(cur.texture_coords);
+  b.edge_flag.push_back(cur.edge_flag);
+}
+
+template <int N, typename T>
+void normal(const T* v) {
+  UTAHGL_CONTEXT(ctx);
+  for (int i = 0; i < N; ++i) ctx->current.normal[i] = normalized(v[i]);
+}
+
+template <int N, typename T>
+void color(const T* v) {
+  UTAHGL_CONTEXT(ctx);
+  glm::vec4 c(0.0f, 0.0f, 0.0f, 1.0f);
+  for (int i = 0; i < N; ++i) c[i] = normalized(v[i]);
+  ctx->current.color = c;
+  // §2.14.3: with COLOR_MATERIAL the tracked material follows the colour.
+  if (ctx->lighting.color_material) {
+    apply_color_material(ctx->lighting, c);
+    ctx->dirty |= kDirtyLighting;
+  }
+}
+
+template <int N, typename T>
+void tex_coord(const T* v) {
+  UTAHGL_CONTEXT(ctx);
+  glm::vec4 t(0.0f, 0.0f, 0.0f, 1.0f);
+  for (int i = 0; i < N; ++i) t[i] = plain(v[i]);
+  ctx->current.texture_coords = t;
+}
+
+template <int N, typename T>
+void index(const T* v) {
+  static_assert(N == 1);
+  UTAHGL_CONTEXT(ctx);
+  ctx->current.index = plain(v[0]);
+}
+
+// §2.10: Rect is a polygon in the z = 0 plane, counter-clockwise for x1 < x2, y1 < y2.
+template <typename T>
+void rect(T x1, T y1, T x2, T y2) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  const T corners[4][2] = {{x1, y1}, {x2, y1}, {x2, y2}, {x1, y2}};
+  glBegin(GL_POLYGON);
+  for (const auto& c : corners) vertex<2>(c);
+  glEnd();
+}
+
+}  // namespace
+}  // namespace utahgl::api
+
+using namespace utahgl;
+using namespace utahgl::api;
+
+UTAHGL_EXPORT void APIENTRY glBegin(GLenum mode) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  if (reject(*ctx, !valid_primitive_mode(mode), GL_INVALID_ENUM)) return;
+  ctx->begin_end.inside = true;
+  ctx->begin_end.mode = mode;
+  ctx->begin_end.batch.clear();
+}
+
+UTAHGL_EXPORT void APIENTRY glEnd(void) {
+  UTAHGL_CONTEXT(ctx);
+  if (reject(*ctx, !ctx->begin_end.inside, GL_INVALID_OPERATION)) return;
+  ctx->begin_end.inside = false;
+  geometry::draw(*ctx, ctx->begin_end.mode, ctx->begin_end.batch);
+  ctx->begin_end.batch.clear();
+}
+
+// clang-format off
+#define UTAHGL_VERTEX_VARIANTS(N) \
+  UTAHGL_DEFINE_VARIANT(glVertex, N, s, GLshort, vertex) \
+  UTAHGL_DEFINE_VARIANT(glVertex, N, i, GLint, vertex) \
+  UTAHGL_DEFINE_VARIANT(glVertex, N, f, GLfloat, vertex) \
+  UTAHGL_DEFINE_VARIANT(glVertex, N, d, GLdouble, vertex)
+UTAHGL_VERTEX_VARIANTS(2)
+UTAHGL_VERTEX_VARIANTS(3)
+UTAHGL_VERTEX_VARIANTS(4)
+
+#define UTAHGL_TEXCOORD_VARIANTS(N) \
+  UTAHGL_DEFINE_VARIANT(glTexCoord, N, s, GLshort, tex_coord) \
+  UTAHGL_DEFINE_VARIANT(glTexCoord, N, i, GLint, tex_coord) \
+  UTAHGL_DEFINE_VARIANT(glTexCoord, N, f, GLfloat, tex_coord) \
+  UTAHGL_DEFINE_VARIANT(glTexCoord, N, d, GLdouble, tex_coord)
+UTAHGL_TEXCOORD_VARIANTS(1)
+UTAHGL_TEXCOORD_VARIANTS(2)
+UTAHGL_TEXCOORD_VARIANTS(3)
+UTAHGL_TEXCOORD_VARIANTS(4)
+
+UTAHGL_DEFINE_VARIANT(glNormal, 3, b, GLbyte, normal)
+UTAHGL_DEFINE_VARIANT(glNormal, 3, s, GLshort, normal)
+UTAHGL_DEFINE_VARIANT(glNormal, 3, i, GLint, normal)
+UTAHGL_DEFINE_VARIANT(glNormal, 3, f, GLfloat, normal)
+UTAHGL_DEFINE_VARIANT(glNormal, 3, d, GLdouble, normal)
+
+#define UTAHGL_COLOR_VARIANTS(N) \
+  UTAHGL_DEFINE_VARIANT(glColor, N, b, GLbyte, color) \
+  UTAHGL_DEFINE_VARIANT(glColor, N, s, GLshort, color) \
+  UTAHGL_DEFINE_VARIANT(glColor, N, i, GLint, color) \
+  UTAHGL_DEFINE_VARIANT(glColor, N, ub, GLubyte, color) \
+  UTAHGL_DEFINE_VARIANT(glColor, N, us, GLushort, color) \
+  UTAHGL_DEFINE_VARIANT(glColor, N, ui, GLuint, color) \
+  UTAHGL_DEFINE_VARIANT(glColor, N, f, GLfloat, color) \
+  UTAHGL_DEFINE_VARIANT(glColor, N, d, GLdouble, color)
+UTAHGL_COLOR_VARIANTS(3)
+UTAHGL_COLOR_VARIANTS(4)
+
+// glIndex has no size in its name: glIndexf(c), glIndexfv(v).
+#define UTAHGL_INDEX_VARIANT(SUFFIX, T) \
+  UTAHGL_EXPORT void APIENTRY glIndex##SUFFIX(T c) { index<1>(&c); } \
+  UTAHGL_EXPORT void APIENTRY glIndex##SUFFIX##v(const T* c) { if (c) index<1>(c); }
+UTAHGL_INDEX_VARIANT(s, GLshort)
+UTAHGL_INDEX_VARIANT(i, GLint)
+UTAHGL_INDEX_VARIANT(f, GLfloat)
+UTAHGL_INDEX_VARIANT(d, GLdouble)
+UTAHGL_INDEX_VARIANT(ub, GLubyte)
+
+#define UTAHGL_RECT_VARIANT(SUFFIX, T) \
+  UTAHGL_EXPORT void APIENTRY glRect##SUFFIX(T x1, T y1, T x2, T y2) { rect(x1, y1, x2, y2); } \
+  UTAHGL_EXPORT void APIENTRY glRect##SUFFIX##v(const T* v1, const T* v2) { \
+    if (v1 && v2) rect(v1[0], v1[1], v2[0], v2[1]); \
+  }
+UTAHGL_RECT_VARIANT(s, GLshort)
+UTAHGL_RECT_VARIANT(i, GLint)
+UTAHGL_RECT_VARIANT(f, GLfloat)
+UTAHGL_RECT_VARIANT(d, GLdouble)
+// clang-format on
+
+UTAHGL_EXPORT void APIENTRY glEdgeFlag(GLboolean flag) {
+  UTAHGL_CONTEXT(ctx);
+  ctx->current.edge_flag = flag != GL_FALSE;
+}
+
+UTAHGL_EXPORT void APIENTRY glEdgeFlagv(const GLboolean* flag) {
+  if (flag) glEdgeFlag(*flag);
+}

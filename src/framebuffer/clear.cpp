@@ -1,0 +1,52 @@
+#include "framebuffer/clear.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "framebuffer/framebuffer.h"
+#include "framebuffer/pixel_format.h"
+#include "state/context.h"
+
+namespace utahgl {
+namespace {
+
+// §4.2.3: every pixel takes the clear colour where the writemask lets it.
+void clear_color(const Context& ctx, Framebuffer& fb) {
+  const ColorBuffer& cb = fb.color;
+  const uint32_t mask = channel_byte_mask(cb.format, ctx.color_buffer.color_writemask);
+  if (cb.origin == nullptr || mask == 0) return;
+  const glm::vec4& c = ctx.color_buffer.color_clear_value;
+  const FormatLayout l = layout(cb.format);
+  uint32_t value = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (l.offset[k] >= 0) value |= float_to_unorm8(c[k]) << (8 * l.offset[k]);
+  }
+  const uint32_t all = l.bytes == 4 ? 0xffffffffu : 0xffffffu;
+  for (int y = 0; y < fb.height; ++y) {
+    uint8_t* p = pixel_address(cb, 0, y);
+    for (int x = 0; x < fb.width; ++x, p += l.bytes) {
+      const uint32_t old = mask == all ? 0 : load_pixel(p, l.bytes);
+      store_pixel(p, l.bytes, (value & mask) | (old & ~mask));
+    }
+  }
+}
+
+// §2.11.1, §4.2.3: the clear depth in the buffer's fixed point, rounded to
+// nearest as Mesa's util_pack_z does.
+void clear_depth(const Context& ctx, Framebuffer& fb) {
+  if (!fb.has_depth() || !ctx.depth.depth_writemask) return;
+  const double z = std::clamp(ctx.depth.depth_clear_value, 0.0, 1.0);
+  const uint32_t value = static_cast<uint32_t>(std::llrint(z * fb.depth.max_value()));
+  std::fill(fb.depth.data.begin(), fb.depth.data.end(), value);
+}
+
+}  // namespace
+
+void clear(Context& ctx, GLbitfield mask) {
+  Framebuffer* fb = ctx.draw_framebuffer;
+  if (fb == nullptr) return;
+  if (mask & GL_COLOR_BUFFER_BIT) clear_color(ctx, *fb);
+  if (mask & GL_DEPTH_BUFFER_BIT) clear_depth(ctx, *fb);
+}
+
+}  // namespace utahgl

@@ -1,0 +1,214 @@
+// §4.3.2. The conversions reproduce Mesa's (the reference images): colour
+// components rescale exactly from 8 bits, luminance goes through float, and
+// depth follows Mesa's depth packing.
+#include "framebuffer/read_pixels.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+
+#include "framebuffer/framebuffer.h"
+#include "framebuffer/pixel_format.h"
+#include "framebuffer/pixel_store.h"
+#include "state/context.h"
+
+namespace utahgl {
+namespace {
+
+constexpr int kLuminance = 4;  // channel index of L = R + G + B (§4.3.2)
+
+// The source channel (R, G, B, A or L) of each component of format.
+struct Selection {
+  int count;
+  std::array<int, 4> channel;
+  bool luminance;
+};
+
+Selection select(GLenum format) {
+  switch (format) {
+    case GL_RGBA:
+      return {4, {0, 1, 2, 3}, false};
+    case GL_BGRA:
+      return {4, {2, 1, 0, 3}, false};
+    case GL_RGB:
+      return {3, {0, 1, 2, 0}, false};
+    case GL_BGR:
+      return {3, {2, 1, 0, 0}, false};
+    case GL_RED:
+      return {1, {0, 0, 0, 0}, false};
+    case GL_GREEN:
+      return {1, {1, 0, 0, 0}, false};
+    case GL_BLUE:
+      return {1, {2, 0, 0, 0}, false};
+    case GL_ALPHA:
+      return {1, {3, 0, 0, 0}, false};
+    case GL_LUMINANCE:
+      return {1, {kLuminance, 0, 0, 0}, true};
+    default:  // GL_LUMINANCE_ALPHA
+      return {2, {kLuminance, 3, 0, 0}, true};
+  }
+}
+
+// An 8-bit component v / 255 as type T, rescaled exactly; signed types take
+// [(2^b - 1) c - 1] / 2 (table 4.7), which for these values is a shift.
+template <typename T>
+T from_unorm8(uint32_t v) {
+  if constexpr (std::is_same_v<T, GLfloat>) {
+    return static_cast<GLfloat>(v) * (1.0f / 255.0f);
+  } else {
+    constexpr uint32_t kReplicate = sizeof(T) == 1 ? 1u : sizeof(T) == 2 ? 0x101u : 0x1010101u;
+    const uint32_t u = v * kReplicate;
+    return static_cast<T>(std::is_signed_v<T> ? u >> 1 : u);
+  }
+}
+
+// A float component c in [0, 1] as type T, rounded to nearest.
+template <typename T>
+T from_float(float c) {
+  if constexpr (std::is_same_v<T, GLfloat>) {
+    return c;
+  } else {
+    constexpr double kMax = std::is_signed_v<T> ? static_cast<double>((1ull << (8 * sizeof(T) - 1)) - 1)
+                                                : static_cast<double>((1ull << (8 * sizeof(T))) - 1);
+    return static_cast<T>(std::llrint(static_cast<double>(c) * kMax));
+  }
+}
+
+struct ColorSource {
+  const ColorBuffer& buffer;
+  FormatLayout layout;
+
+  std::array<uint32_t, 4> rgba(int x, int y) const {
+    const uint8_t* p = pixel_address(buffer, x, y);
+    std::array<uint32_t, 4> c{};
+    for (int k = 0; k < 4; ++k) c[k] = layout.offset[k] >= 0 ? p[layout.offset[k]] : 255u;
+    return c;
+  }
+};
+
+// The clipped rectangle and where its groups go.
+struct Region {
+  int x0, y0, x1, y1;  // framebuffer pixels, half-open
+  int x, y;            // the requested origin
+  uint8_t* data;
+  ImageLayout layout;
+
+  uint8_t* group(int px, int py) const { return data + layout.offset(px - x, py - y); }
+};
+
+template <typename T>
+void pack_color(const ColorSource& src, const Selection& sel, const Region& r) {
+  const int size = r.layout.element_size;
+  for (int py = r.y0; py < r.y1; ++py) {
+    for (int px = r.x0; px < r.x1; ++px) {
+      const std::array<uint32_t, 4> c = src.rgba(px, py);
+      uint8_t* out = r.group(px, py);
+      for (int k = 0; k < sel.count; ++k) {
+        T value;
+        if (sel.luminance) {
+          // Mesa sums and clamps in float, then converts.
+          const float f = 1.0f / 255.0f;
+          const float l = std::min(c[0] * f + c[1] * f + c[2] * f, 1.0f);
+          value = from_float<T>(sel.channel[k] == kLuminance ? l : c[sel.channel[k]] * f);
+        } else {
+          value = from_unorm8<T>(c[sel.channel[k]]);
+        }
+        store_element(out + k * size, value, r.layout.swap_bytes);
+      }
+    }
+  }
+}
+
+// A depth value of the given bits as type T, as Mesa packs it: unsigned int
+// and short by bit replication, float by division, the rest through float.
+template <typename T>
+T from_depth(uint32_t d, int bits) {
+  uint32_t wide = 0;
+  for (int shift = 32 - bits; shift > -bits; shift -= bits) {
+    wide |= shift >= 0 ? d << shift : d >> -shift;
+  }
+  const float f = static_cast<float>(d / static_cast<double>((1ull << bits) - 1));
+  if constexpr (std::is_same_v<T, GLuint>) return wide;
+  if constexpr (std::is_same_v<T, GLushort>) return static_cast<T>(wide >> 16);
+  if constexpr (std::is_same_v<T, GLfloat>) return f;
+  if constexpr (std::is_same_v<T, GLubyte>) return static_cast<T>(static_cast<int>(f * 255.0f));
+  if constexpr (std::is_same_v<T, GLbyte>) return static_cast<T>((static_cast<int>(f * 255.0f) - 1) / 2);
+  if constexpr (std::is_same_v<T, GLshort>) {
+    return static_cast<T>((static_cast<int>(f * 65535.0f) - 1) / 2);
+  }
+  return static_cast<T>(2147483647.0 * f);  // GLint
+}
+
+template <typename T>
+void pack_depth(const DepthBuffer& depth, int width, const Region& r) {
+  for (int py = r.y0; py < r.y1; ++py) {
+    const uint32_t* row = depth.data.data() + static_cast<ptrdiff_t>(py) * width;
+    for (int px = r.x0; px < r.x1; ++px) {
+      store_element(r.group(px, py), from_depth<T>(row[px], depth.bits), r.layout.swap_bytes);
+    }
+  }
+}
+
+// Reading the buffer's own byte order as unsigned bytes is a copy per row.
+bool copy_rows(const ColorBuffer& cb, GLenum format, GLenum type, const Region& r) {
+  const bool same = type == GL_UNSIGNED_BYTE &&
+                    ((format == GL_RGBA && cb.format == ColorFormat::kRGBA8) ||
+                     (format == GL_BGRA && cb.format == ColorFormat::kBGRA8) ||
+                     (format == GL_RGB && cb.format == ColorFormat::kRGB8) ||
+                     (format == GL_BGR && cb.format == ColorFormat::kBGR8));
+  if (!same) return false;
+  const size_t bytes = static_cast<size_t>(r.x1 - r.x0) * layout(cb.format).bytes;
+  for (int py = r.y0; py < r.y1; ++py) {
+    std::memcpy(r.group(r.x0, py), pixel_address(cb, r.x0, py), bytes);
+  }
+  return true;
+}
+
+template <typename T>
+void pack(const Framebuffer& fb, GLenum format, const Region& r) {
+  if (format == GL_DEPTH_COMPONENT) {
+    pack_depth<T>(fb.depth, fb.width, r);
+  } else {
+    pack_color<T>(ColorSource{fb.color, layout(fb.color.format)}, select(format), r);
+  }
+}
+
+}  // namespace
+
+void read_pixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
+                 GLenum type, void* data) {
+  const Framebuffer* fb = ctx.draw_framebuffer;
+  if (fb == nullptr || data == nullptr) return;
+  const bool depth = format == GL_DEPTH_COMPONENT;
+  const size_t pixels = static_cast<size_t>(fb->width) * static_cast<size_t>(fb->height);
+  if (depth ? !fb->has_depth() || fb->depth.data.size() < pixels : fb->color.origin == nullptr) {
+    return;
+  }
+  // Groups outside the framebuffer are undefined (§4.3.2) and not written.
+  const int64_t x1 = std::min<int64_t>(int64_t{x} + width, fb->width);
+  const int64_t y1 = std::min<int64_t>(int64_t{y} + height, fb->height);
+  const Region r{std::max(x, 0), std::max(y, 0), static_cast<int>(x1), static_cast<int>(y1),
+                 x, y, static_cast<uint8_t*>(data), image_layout(ctx.pack, width, format, type)};
+  if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
+  if (!depth && !r.layout.swap_bytes && copy_rows(fb->color, format, type, r)) return;
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+      return pack<GLubyte>(*fb, format, r);
+    case GL_BYTE:
+      return pack<GLbyte>(*fb, format, r);
+    case GL_UNSIGNED_SHORT:
+      return pack<GLushort>(*fb, format, r);
+    case GL_SHORT:
+      return pack<GLshort>(*fb, format, r);
+    case GL_UNSIGNED_INT:
+      return pack<GLuint>(*fb, format, r);
+    case GL_INT:
+      return pack<GLint>(*fb, format, r);
+    default:
+      return pack<GLfloat>(*fb, format, r);
+  }
+}
+
+}  // namespace utahgl

@@ -1,0 +1,19 @@
+// The vertex pipeline of §2 (transform, lighting, assembly, clipping, culling,
+// viewport), from a batch of application vertices to rasterization.
+#pragma once
+
+#include <GL/gl.h>
+
+namespace utahgl {
+
+struct Context;
+struct VertexBatch;
+
+namespace geometry {
+
+// Draws `batch` as primitives of `mode` (§2.6.1); called by glEnd, the vertex
+// array commands and display-list replay.
+void draw(Context& ctx, GLenum mode, const VertexBatch& batch);
+
+}  // namespace geometry
+}  // namespace utahgl

@@ -1,0 +1,112 @@
+#include "geometry/primitives.h"
+
+#include "geometry/color.h"
+#include "geometry/facing.h"
+
+namespace utahgl::geometry {
+namespace {
+
+glm::vec4 secondary(const Workspace& ws, Face face, uint32_t i) {
+  return ws.has_secondary ? ws.colors[face].secondary[i] : glm::vec4(0.0f);
+}
+
+raster::Vertex raster_vertex(const glm::vec4& window, const glm::vec4& primary,
+                             const glm::vec4& secondary, const glm::vec4& texture_coords) {
+  raster::Vertex r;
+  r.x = window.x;
+  r.y = window.y;
+  r.z = window.z;
+  r.inv_w = window.w;
+  // §3.9: with no texturing yet, the colour sum is the last use of both colours.
+  r.color = color_sum(primary, secondary);
+  r.texture_coords = texture_coords;
+  return r;
+}
+
+// Batch vertex `i` coloured as vertex `colored_by` (itself unless flat shading).
+raster::Vertex raster_vertex(const Workspace& ws, Face face, uint32_t i, uint32_t colored_by) {
+  return raster_vertex(ws.window[i], ws.colors[face].primary[colored_by],
+                       secondary(ws, face, colored_by), ws.texture_coords[i]);
+}
+
+ClipVertex clip_vertex(const Workspace& ws, Face face, uint32_t i, uint32_t colored_by) {
+  return {ws.clip[i], ws.colors[face].primary[colored_by], secondary(ws, face, colored_by),
+          ws.texture_coords[i]};
+}
+
+raster::Vertex raster_vertex(const Viewport& viewport, const ClipVertex& v) {
+  return raster_vertex(to_window(viewport, v.position), v.primary, v.secondary, v.texture_coords);
+}
+
+// §3.5.1: which colours the triangle takes; false when it is culled or has no area.
+bool select_face(const PrimitiveSetup& setup, const Workspace& ws, const uint32_t* v, Face& face) {
+  face = kFront;
+  if (!setup.cull_face && !setup.two_sided) return true;
+  const double o = orientation(ws.clip[v[0]], ws.clip[v[1]], ws.clip[v[2]]);
+  if (o == 0.0) return false;
+  const bool front = is_front_facing(o, setup.front_face);
+  if (setup.cull_face && is_culled(setup.cull_face_mode, front)) return false;
+  if (setup.two_sided && !front) face = kBack;
+  return true;
+}
+
+}  // namespace
+
+PrimitiveSetup make_primitive_setup(const Context& ctx) {
+  PrimitiveSetup s;
+  s.planes = make_clip_planes(ctx.transform.viewport);
+  s.viewport = make_viewport(ctx.transform);
+  s.front_face = ctx.polygon.front_face;
+  s.cull_face_mode = ctx.polygon.cull_face_mode;
+  s.cull_face = ctx.polygon.cull_face;
+  s.two_sided = ctx.lighting.lighting && ctx.lighting.light_model_two_side;
+  s.flat = ctx.lighting.shade_model == GL_FLAT;
+  return s;
+}
+
+int process_triangle(const PrimitiveSetup& setup, const Workspace& ws, const uint32_t* v,
+                     Fan& out) {
+  const uint8_t c0 = ws.clip_codes[v[0]], c1 = ws.clip_codes[v[1]], c2 = ws.clip_codes[v[2]];
+  const uint8_t any = c0 | c1 | c2;
+  if ((any & kClipNonFinite) || (c0 & c1 & c2)) return 0;
+  Face face;
+  if (!select_face(setup, ws, v, face)) return 0;
+  // §2.14.7: the flat colour is copied before clipping, so new vertices share it.
+  const uint32_t colored_by[3] = {setup.flat ? v[2] : v[0], setup.flat ? v[2] : v[1], v[2]};
+  if (any == 0) {
+    for (int k = 0; k < 3; ++k) out[k] = raster_vertex(ws, face, v[k], colored_by[k]);
+    return 3;
+  }
+  ClipPolygon polygon;
+  polygon.n = 3;
+  for (int k = 0; k < 3; ++k) polygon.v[k] = clip_vertex(ws, face, v[k], colored_by[k]);
+  if (!clip_polygon(setup.planes, any, polygon)) return 0;
+  for (int k = 0; k < polygon.n; ++k) out[k] = raster_vertex(setup.viewport, polygon.v[k]);
+  return polygon.n;
+}
+
+bool process_line(const PrimitiveSetup& setup, const Workspace& ws, const uint32_t* v,
+                  std::array<raster::Vertex, 2>& out) {
+  const uint8_t c0 = ws.clip_codes[v[0]], c1 = ws.clip_codes[v[1]];
+  if (((c0 | c1) & kClipNonFinite) || (c0 & c1)) return false;
+  const uint32_t first_color = setup.flat ? v[1] : v[0];
+  if ((c0 | c1) == 0) {
+    out[0] = raster_vertex(ws, kFront, v[0], first_color);
+    out[1] = raster_vertex(ws, kFront, v[1], v[1]);
+    return true;
+  }
+  ClipVertex a = clip_vertex(ws, kFront, v[0], first_color);
+  ClipVertex b = clip_vertex(ws, kFront, v[1], v[1]);
+  if (!clip_line(setup.planes, c0 | c1, a, b)) return false;
+  out[0] = raster_vertex(setup.viewport, a);
+  out[1] = raster_vertex(setup.viewport, b);
+  return true;
+}
+
+bool process_point(const Workspace& ws, uint32_t v, raster::Vertex& out) {
+  if (!point_inside(ws.clip[v])) return false;
+  out = raster_vertex(ws, kFront, v, v);
+  return true;
+}
+
+}  // namespace utahgl::geometry

@@ -1,0 +1,47 @@
+#include "geometry/vertices.h"
+
+#include "geometry/color.h"
+#include "geometry/derived.h"
+#include "geometry/lighting.h"
+#include "geometry/transform.h"
+
+namespace utahgl::geometry {
+namespace {
+
+// §2.14: with lighting off the current colour passes through, clamped (§2.14.6).
+void pass_colors(const VertexBatch& batch, Workspace& ws) {
+  std::vector<glm::vec4>& primary = ws.colors[kFront].primary;
+  primary.resize(batch.size());
+  for (size_t i = 0; i < batch.size(); ++i) primary[i] = clamp01(batch.color[i]);
+  ws.has_secondary = false;
+}
+
+void light(const Context& ctx, const VertexBatch& batch, bool two_sided, Workspace& ws) {
+  const LightSetup lights = prepare_lights(ctx.lighting);
+  if (lights.needs_eye) {
+    transform_points(ctx.transform.modelview.top(), batch.position, ws.eye);
+  } else {
+    ws.eye.clear();
+  }
+  transform_normals(ctx.derived, ctx.transform, batch.normal, ws.normal);
+  light_vertices(ctx.lighting, lights, two_sided, ws.eye, ws.normal, batch.color, ws.colors);
+  ws.has_secondary = lights.separate_specular;
+}
+
+}  // namespace
+
+void process_vertices(Context& ctx, const VertexBatch& batch, const PrimitiveSetup& setup,
+                      Workspace& ws) {
+  update_derived_state(ctx);
+  transform_points(ctx.derived.modelview_projection, batch.position, ws.clip);
+  transform_points(ctx.transform.texture.top(), batch.texture_coords, ws.texture_coords);
+  if (ctx.lighting.lighting) {
+    light(ctx, batch, setup.two_sided, ws);
+  } else {
+    pass_colors(batch, ws);
+  }
+  compute_clip_codes(setup.planes, ws.clip, ws.clip_codes);
+  to_window(setup.viewport, ws.clip, ws.window);
+}
+
+}  // namespace utahgl::geometry

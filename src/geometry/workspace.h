@@ -1,0 +1,35 @@
+// Scratch buffers of the vertex pipeline, one entry per batch vertex
+// (structure of arrays). They persist between draws, so the steady state
+// allocates nothing.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <vector>
+
+namespace utahgl::geometry {
+
+// §2.14: the colours lighting produced for one face.
+struct FaceColors {
+  std::vector<glm::vec4> primary;
+  std::vector<glm::vec4> secondary;  // filled only with SEPARATE_SPECULAR_COLOR
+};
+
+struct Workspace {
+  std::vector<glm::vec4> eye;     // eye coordinates, filled only when lighting needs them
+  std::vector<glm::vec3> normal;  // eye-space normals, filled only when lighting
+  std::vector<glm::vec4> clip;    // clip coordinates
+  std::vector<glm::vec4> texture_coords;
+  std::array<FaceColors, 2> colors;  // indexed by Face; the back only with two-sided lighting
+  bool has_secondary = false;
+  std::vector<uint8_t> clip_codes;  // ClipCode bits
+  std::vector<glm::vec4> window;    // x, y, z window coordinates and 1/w_clip
+  std::vector<uint32_t> elements;   // assembled primitives (assembly.h)
+};
+
+// The calling thread's workspace.
+Workspace& thread_workspace();
+
+}  // namespace utahgl::geometry

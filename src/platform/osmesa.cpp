@@ -1,0 +1,265 @@
+// The OSMesa face: contexts that render into a buffer the caller owns, in
+// place (Mesa's <GL/osmesa.h> API, so programs built for Mesa run unchanged).
+#include <GL/osmesa.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <string_view>
+#include <unordered_map>
+
+#include "api/entry.h"
+#include "framebuffer/framebuffer.h"
+#include "state/context.h"
+
+struct osmesa_context {
+  utahgl::Context gl;
+  utahgl::Framebuffer fb;
+  GLenum format = OSMESA_RGBA;
+  void* buffer = nullptr;
+  GLenum type = GL_UNSIGNED_BYTE;
+  GLint row_length = 0;  // OSMESA_ROW_LENGTH in pixels; 0 means the width
+  bool y_up = true;      // OSMESA_Y_UP: row 0 of the buffer is the bottom row
+};
+
+namespace utahgl::platform {
+namespace {
+
+bool color_format(GLenum format, ColorFormat& out) {
+  switch (format) {
+    case OSMESA_RGBA: out = ColorFormat::kRGBA8; return true;
+    case OSMESA_BGRA: out = ColorFormat::kBGRA8; return true;
+    case OSMESA_ARGB: out = ColorFormat::kARGB8; return true;
+    case OSMESA_RGB: out = ColorFormat::kRGB8; return true;
+    case OSMESA_BGR: out = ColorFormat::kBGR8; return true;
+    default: return false;  // COLOR_INDEX and RGB_565 are not offered
+  }
+}
+
+int bytes_per_pixel(GLenum format) { return format == OSMESA_RGB || format == OSMESA_BGR ? 3 : 4; }
+
+// Depth requests round up to the buffer sizes we keep, as Mesa's do.
+int depth_storage_bits(GLint requested) {
+  if (requested <= 0) return 0;
+  if (requested <= 16) return 16;
+  return requested <= 24 ? 24 : 32;
+}
+
+// Test hook for the conformance runner: "dx,dy" in 1/256 pixel.
+void read_debug_shift(Context& gl) {
+  const char* s = std::getenv("UTAHGL_DEBUG_SUBPIXEL_SHIFT");
+  int dx = 0, dy = 0;
+  if (s && std::sscanf(s, "%d,%d", &dx, &dy) == 2) {
+    gl.debug_subpixel_shift_x = dx;
+    gl.debug_subpixel_shift_y = dy;
+  }
+}
+
+// Points the colour buffer at the caller's memory with the current layout.
+void layout_color(osmesa_context& c) {
+  const ptrdiff_t row_bytes =
+      static_cast<ptrdiff_t>(c.row_length > 0 ? c.row_length : c.fb.width) *
+      bytes_per_pixel(c.format);
+  auto* base = static_cast<uint8_t*>(c.buffer);
+  c.fb.color.origin = c.y_up ? base : base + (c.fb.height - 1) * row_bytes;
+  c.fb.color.row_stride = c.y_up ? row_bytes : -row_bytes;
+}
+
+bool resize_depth(osmesa_context& c, GLsizei width, GLsizei height) {
+  if (!c.fb.has_depth()) return true;
+  const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
+  if (c.fb.depth.data.size() == n) return true;
+  try {
+    c.fb.depth.data.assign(n, c.fb.depth.max_value());
+  } catch (const std::bad_alloc&) {
+    return false;
+  }
+  return true;
+}
+
+osmesa_context* create(GLenum format, GLint depth_bits) {
+  ColorFormat cf;
+  if (!color_format(format, cf)) return nullptr;
+  auto* c = new (std::nothrow) osmesa_context;
+  if (!c) return nullptr;
+  c->format = format;
+  c->fb.color.format = cf;
+  c->fb.depth.bits = depth_storage_bits(depth_bits);
+  read_debug_shift(c->gl);
+  return c;
+}
+
+// OSMesaCreateContextAttribs: name/value pairs ending in 0.
+struct Attribs {
+  GLenum format = OSMESA_RGBA;
+  GLint depth_bits = 0;
+  GLint profile = OSMESA_COMPAT_PROFILE;
+  GLint major = 1, minor = 0;
+};
+
+bool parse_attribs(const int* list, Attribs& a) {
+  for (const int* p = list; p && p[0] != 0; p += 2) {
+    switch (p[0]) {
+      case OSMESA_FORMAT: a.format = static_cast<GLenum>(p[1]); break;
+      case OSMESA_DEPTH_BITS: a.depth_bits = p[1]; break;
+      case OSMESA_STENCIL_BITS:
+      case OSMESA_ACCUM_BITS: break;  // no stencil or accumulation buffers yet: 0 bits
+      case OSMESA_PROFILE: a.profile = p[1]; break;
+      case OSMESA_CONTEXT_MAJOR_VERSION: a.major = p[1]; break;
+      case OSMESA_CONTEXT_MINOR_VERSION: a.minor = p[1]; break;
+      default: return false;
+    }
+  }
+  // Only a compatibility context of GL 1.x can be had.
+  return a.profile == OSMESA_COMPAT_PROFILE && a.major == 1 && a.minor >= 0 && a.minor <= 5;
+}
+
+const std::unordered_map<std::string_view, OSMESAproc>& proc_table() {
+  static const std::unordered_map<std::string_view, OSMESAproc> table = {
+#define UTAHGL_COMMAND(ret, name, params, args, first_enum) \
+  {#name, reinterpret_cast<OSMESAproc>(&name)},
+#include "api/generated/gl_commands.inc"
+#undef UTAHGL_COMMAND
+#define UTAHGL_OSMESA(name) {#name, reinterpret_cast<OSMESAproc>(&name)},
+      UTAHGL_OSMESA(OSMesaCreateContext) UTAHGL_OSMESA(OSMesaCreateContextExt)
+      UTAHGL_OSMESA(OSMesaCreateContextAttribs) UTAHGL_OSMESA(OSMesaDestroyContext)
+      UTAHGL_OSMESA(OSMesaMakeCurrent) UTAHGL_OSMESA(OSMesaGetCurrentContext)
+      UTAHGL_OSMESA(OSMesaPixelStore) UTAHGL_OSMESA(OSMesaGetIntegerv)
+      UTAHGL_OSMESA(OSMesaGetDepthBuffer) UTAHGL_OSMESA(OSMesaGetColorBuffer)
+      UTAHGL_OSMESA(OSMesaGetProcAddress) UTAHGL_OSMESA(OSMesaColorClamp)
+#undef UTAHGL_OSMESA
+  };
+  return table;
+}
+
+thread_local osmesa_context* t_current = nullptr;
+
+}  // namespace
+}  // namespace utahgl::platform
+
+using namespace utahgl;
+using namespace utahgl::platform;
+
+UTAHGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext) {
+  return create(format, 16);  // Mesa's default: a 16-bit depth buffer
+}
+
+UTAHGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits,
+                                                              GLint, GLint, OSMesaContext) {
+  return create(format, depthBits);
+}
+
+UTAHGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribList,
+                                                                  OSMesaContext) {
+  Attribs a;
+  if (!parse_attribs(attribList, a)) return nullptr;
+  return create(a.format, a.depth_bits);
+}
+
+UTAHGL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
+  if (!ctx) return;
+  if (t_current == ctx) {
+    t_current = nullptr;
+    set_current_context(nullptr);
+  }
+  delete ctx;
+}
+
+UTAHGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type,
+                                                     GLsizei width, GLsizei height) {
+  if (!ctx && !buffer) {  // release the current context
+    t_current = nullptr;
+    set_current_context(nullptr);
+    return GL_TRUE;
+  }
+  if (!ctx || !buffer || type != GL_UNSIGNED_BYTE || width < 1 || height < 1 ||
+      width > kMaxFramebufferDim || height > kMaxFramebufferDim)
+    return GL_FALSE;
+  if (!resize_depth(*ctx, width, height)) return GL_FALSE;
+  ctx->buffer = buffer;
+  ctx->type = type;
+  ctx->fb.width = width;
+  ctx->fb.height = height;
+  layout_color(*ctx);
+  ctx->gl.draw_framebuffer = &ctx->fb;
+  ctx->gl.dirty = kDirtyAll;
+  // §2.11.1: the viewport starts as the whole window when first made current.
+  if (!ctx->gl.viewport_initialized) {
+    ctx->gl.transform.viewport = {0, 0, width, height};
+    ctx->gl.viewport_initialized = true;
+  }
+  t_current = ctx;
+  set_current_context(&ctx->gl);
+  return GL_TRUE;
+}
+
+UTAHGL_EXPORT OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void) { return t_current; }
+
+UTAHGL_EXPORT void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value) {
+  osmesa_context* c = t_current;
+  if (!c) return;
+  switch (pname) {
+    case OSMESA_ROW_LENGTH:
+      if (value < 0) return record_error(c->gl, GL_INVALID_VALUE);
+      c->row_length = value;
+      break;
+    case OSMESA_Y_UP: c->y_up = value != 0; break;
+    default: return record_error(c->gl, GL_INVALID_ENUM);
+  }
+  layout_color(*c);
+  c->gl.dirty = kDirtyAll;
+}
+
+UTAHGL_EXPORT void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint* value) {
+  const osmesa_context* c = t_current;
+  if (!value) return;
+  switch (pname) {
+    case OSMESA_MAX_WIDTH:
+    case OSMESA_MAX_HEIGHT: *value = kMaxFramebufferDim; return;
+    default: break;
+  }
+  if (!c) return;
+  switch (pname) {
+    case OSMESA_WIDTH: *value = c->fb.width; break;
+    case OSMESA_HEIGHT: *value = c->fb.height; break;
+    case OSMESA_FORMAT: *value = static_cast<GLint>(c->format); break;
+    case OSMESA_TYPE: *value = static_cast<GLint>(c->type); break;
+    case OSMESA_ROW_LENGTH: *value = c->row_length; break;
+    case OSMESA_Y_UP: *value = c->y_up ? 1 : 0; break;
+    default: record_error(const_cast<osmesa_context*>(c)->gl, GL_INVALID_ENUM); break;
+  }
+}
+
+UTAHGL_EXPORT GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint* width,
+                                                        GLint* height, GLint* bytesPerValue,
+                                                        void** buffer) {
+  const bool ok = c && c->fb.has_depth() && !c->fb.depth.data.empty();
+  if (width) *width = ok ? c->fb.width : 0;
+  if (height) *height = ok ? c->fb.height : 0;
+  if (bytesPerValue) *bytesPerValue = ok ? static_cast<GLint>(sizeof(uint32_t)) : 0;
+  if (buffer) *buffer = ok ? c->fb.depth.data.data() : nullptr;
+  return ok ? GL_TRUE : GL_FALSE;
+}
+
+UTAHGL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint* width,
+                                                        GLint* height, GLint* format,
+                                                        void** buffer) {
+  const bool ok = c && c->buffer;
+  if (width) *width = ok ? c->fb.width : 0;
+  if (height) *height = ok ? c->fb.height : 0;
+  if (format) *format = ok ? static_cast<GLint>(c->format) : 0;
+  if (buffer) *buffer = ok ? c->buffer : nullptr;
+  return ok ? GL_TRUE : GL_FALSE;
+}
+
+UTAHGL_EXPORT OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char* funcName) {
+  if (!funcName) return nullptr;
+  const auto& table = proc_table();
+  const auto it = table.find(funcName);
+  return it == table.end() ? nullptr : it->second;
+}
+
+// Colours written to 8-bit buffers are always clamped (§2.14.6, §4.1.8);
+// Mesa's flag only changes floating-point buffers, which we do not offer.
+UTAHGL_EXPORT void GLAPIENTRY OSMesaColorClamp(GLboolean) {}

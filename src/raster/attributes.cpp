@@ -1,0 +1,73 @@
+#include "raster/attributes.h"
+
+namespace utahgl::raster {
+namespace {
+
+// Gradient solver for one triangle: the plane through f0, f1, f2 at its vertices.
+struct TriangleSolver {
+  double x0, y0, dx1, dy1, dx2, dy2, inv_det;
+
+  fragment::Plane plane(double f0, double f1, double f2) const {
+    const double df1 = f1 - f0, df2 = f2 - f0;
+    const double dadx = (df1 * dy2 - df2 * dy1) * inv_det;
+    const double dady = (df2 * dx1 - df1 * dx2) * inv_det;
+    return {f0 - dadx * x0 - dady * y0, dadx, dady};
+  }
+};
+
+// a(s) = fa + (s - sa) (fb - fa) / (sb - sa) along the major axis s.
+fragment::Plane axis_plane(double sa, double sb, double fa, double fb, bool x_axis) {
+  const double slope = (fb - fa) / (sb - sa);
+  const double a0 = fa - slope * sa;
+  return x_axis ? fragment::Plane{a0, slope, 0.0} : fragment::Plane{a0, 0.0, slope};
+}
+
+fragment::Plane constant(double value) { return {value, 0.0, 0.0}; }
+
+}  // namespace
+
+fragment::Attributes triangle_attributes(const double (&x)[3], const double (&y)[3],
+                                         const Vertex* const (&v)[3]) {
+  const double dx1 = x[1] - x[0], dy1 = y[1] - y[0];
+  const double dx2 = x[2] - x[0], dy2 = y[2] - y[0];
+  const TriangleSolver s{x[0], y[0], dx1, dy1, dx2, dy2, 1.0 / (dx1 * dy2 - dx2 * dy1)};
+  fragment::Attributes a;
+  a.z = s.plane(v[0]->z, v[1]->z, v[2]->z);
+  a.inv_w = s.plane(v[0]->inv_w, v[1]->inv_w, v[2]->inv_w);
+  for (int k = 0; k < 4; ++k) {
+    a.color_over_w[k] = s.plane(double{v[0]->color[k]} * v[0]->inv_w,
+                                double{v[1]->color[k]} * v[1]->inv_w,
+                                double{v[2]->color[k]} * v[2]->inv_w);
+    a.texture_over_w[k] = s.plane(double{v[0]->texture_coords[k]} * v[0]->inv_w,
+                                  double{v[1]->texture_coords[k]} * v[1]->inv_w,
+                                  double{v[2]->texture_coords[k]} * v[2]->inv_w);
+  }
+  return a;
+}
+
+fragment::Attributes line_attributes(const Vertex& a, const Vertex& b, bool x_major) {
+  const double sa = x_major ? a.x : a.y, sb = x_major ? b.x : b.y;
+  auto plane = [&](double fa, double fb) { return axis_plane(sa, sb, fa, fb, x_major); };
+  fragment::Attributes out;
+  out.z = plane(a.z, b.z);
+  out.inv_w = plane(a.inv_w, b.inv_w);
+  for (int k = 0; k < 4; ++k) {
+    out.color_over_w[k] = plane(double{a.color[k]} * a.inv_w, double{b.color[k]} * b.inv_w);
+    out.texture_over_w[k] =
+        plane(double{a.texture_coords[k]} * a.inv_w, double{b.texture_coords[k]} * b.inv_w);
+  }
+  return out;
+}
+
+fragment::Attributes point_attributes(const Vertex& v) {
+  fragment::Attributes out;
+  out.z = constant(v.z);
+  out.inv_w = constant(1.0);  // nothing varies, so nothing needs correcting
+  for (int k = 0; k < 4; ++k) {
+    out.color_over_w[k] = constant(v.color[k]);
+    out.texture_over_w[k] = constant(v.texture_coords[k]);
+  }
+  return out;
+}
+
+}  // namespace utahgl::raster

@@ -1,0 +1,47 @@
+#include "raster/coverage.h"
+
+#include <cmath>
+
+namespace utahgl::raster {
+
+bool snap(const DrawState& ds, float x, float y, FixedPoint* out) {
+  // The negated test also rejects NaN.
+  if (!(std::fabs(x) <= kMaxCoordinate && std::fabs(y) <= kMaxCoordinate)) return false;
+  out->x = std::lrint(x * static_cast<float>(kSubpixelOne)) + ds.subpixel_shift_x;
+  out->y = std::lrint(y * static_cast<float>(kSubpixelOne)) + ds.subpixel_shift_y;
+  return true;
+}
+
+int64_t cross(FixedPoint p, FixedPoint q, FixedPoint r) {
+  return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+}
+
+EdgePlane edge(FixedPoint p, FixedPoint q) {
+  const int64_t a = p.y - q.y;  // d/dx of the edge function, per sub-pixel
+  const int64_t b = q.x - p.x;  // d/dy
+  // Fill rule (matches llvmpipe with OSMesa's bottom-up buffer): a centre
+  // exactly on an edge belongs to the polygon when the edge is a left edge
+  // or a horizontal bottom edge, so a shared edge is drawn exactly once.
+  const bool inclusive = a > 0 || (a == 0 && b > 0);
+  const int64_t c = b * (kHalfPixel - p.y) + a * (kHalfPixel - p.x);
+  return {inclusive ? c : c - 1, a * kSubpixelOne, b * kSubpixelOne};
+}
+
+PixelRect pixel_bounds(const FixedPoint* points, int count, const PixelRect& clip) {
+  int64_t x_min = points[0].x, x_max = x_min, y_min = points[0].y, y_max = y_min;
+  for (int i = 1; i < count; ++i) {
+    x_min = std::min(x_min, points[i].x);
+    x_max = std::max(x_max, points[i].x);
+    y_min = std::min(y_min, points[i].y);
+    y_max = std::max(y_max, points[i].y);
+  }
+  // First and one past the last pixel whose centre lies in [min, max].
+  auto first = [](int64_t v) { return (v - kHalfPixel + kSubpixelOne - 1) >> kSubpixelBits; };
+  auto past = [](int64_t v) { return ((v - kHalfPixel) >> kSubpixelBits) + 1; };
+  return {static_cast<int>(std::max<int64_t>(first(x_min), clip.x0)),
+          static_cast<int>(std::max<int64_t>(first(y_min), clip.y0)),
+          static_cast<int>(std::min<int64_t>(past(x_max), clip.x1)),
+          static_cast<int>(std::min<int64_t>(past(y_max), clip.y1))};
+}
+
+}  // namespace utahgl::raster

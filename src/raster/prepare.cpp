@@ -1,0 +1,69 @@
+#include <algorithm>
+#include <cstdint>
+
+#include "framebuffer/framebuffer.h"
+#include "framebuffer/pixel_format.h"
+#include "raster/draw_state.h"
+#include "state/context.h"
+
+namespace utahgl::raster {
+namespace {
+
+// §2.11.1: the viewport maps onto window pixels; fragments outside it or the
+// framebuffer belong to no one (§4.1.1), so both bound every primitive.
+PixelRect draw_bounds(const Context& ctx, const Framebuffer& fb) {
+  const auto& vp = ctx.transform.viewport;
+  const int64_t x1 = int64_t{vp[0]} + vp[2], y1 = int64_t{vp[1]} + vp[3];
+  return {std::max(vp[0], 0), std::max(vp[1], 0),
+          static_cast<int>(std::min<int64_t>(x1, fb.width)),
+          static_cast<int>(std::min<int64_t>(y1, fb.height))};
+}
+
+void set_depth(const Context& ctx, Framebuffer& fb, fragment::Target* t, fragment::PathKey* key) {
+  const size_t pixels = static_cast<size_t>(fb.width) * static_cast<size_t>(fb.height);
+  if (!fb.has_depth() || fb.depth.data.size() < pixels) return;
+  t->depth = fb.depth.data.data();
+  // Window z carries 24 significant bits (a float); 32-bit buffers replicate them.
+  const int bits = std::min(fb.depth.bits, 24);
+  t->depth_scale = static_cast<float>((1u << bits) - 1u);
+  t->depth_shift = std::max(fb.depth.bits - 24, 0);
+  key->depth_test = ctx.depth.depth_test;
+  key->depth_func = ctx.depth.depth_func;
+  key->depth_write = ctx.depth.depth_writemask;
+}
+
+DrawState build(const Context& ctx) {
+  DrawState ds;
+  ds.subpixel_shift_x = ctx.debug_subpixel_shift_x;
+  ds.subpixel_shift_y = ctx.debug_subpixel_shift_y;
+  Framebuffer* fb = ctx.draw_framebuffer;
+  if (fb == nullptr || fb->color.origin == nullptr || fb->width <= 0 || fb->height <= 0) {
+    return ds;  // empty bounds: every primitive is dropped
+  }
+  ds.bounds = draw_bounds(ctx, *fb);
+  ds.framebuffer_height = fb->height;
+
+  fragment::Target& t = ds.target;
+  t.width = fb->width;
+  t.color = fb->color.origin;
+  t.color_stride = fb->color.row_stride;
+  t.color_mask = channel_byte_mask(fb->color.format, ctx.color_buffer.color_writemask);
+  fragment::PathKey key;
+  key.format = fb->color.format;
+  key.color_write = t.color_mask != 0;
+  set_depth(ctx, *fb, &t, &key);
+  ds.shade = fragment::select_path(key);
+  return ds;
+}
+
+}  // namespace
+
+// Rebuilt on every call: it is a handful of loads and one table lookup,
+// cheaper than tracking which of the dirty bits geometry/ also consumes.
+const DrawState& prepare(Context& ctx) {
+  thread_local DrawState ds;
+  ds = build(ctx);
+  return ds;
+}
+
+}  // namespace utahgl::raster

@@ -1,0 +1,39 @@
+// The interface from geometry/ to rasterization (§3): primitives arrive clipped
+// (or inside the guard band), in window coordinates, with their colours final.
+#pragma once
+
+#include <glm/vec4.hpp>
+
+namespace utahgl {
+
+struct Context;
+struct Framebuffer;
+
+namespace raster {
+
+// One vertex in window coordinates (§2.11.1) with the data §3.5 interpolates.
+struct Vertex {
+  float x = 0, y = 0;  // window x, y in pixels (pixel centres at half-integers)
+  float z = 0;         // window depth in [0, 1] (after glDepthRange)
+  float inv_w = 1;     // 1 / w_clip, for perspective-correct interpolation (§3.5.1)
+  glm::vec4 color{0};  // primary colour, clamped to [0, 1]
+  glm::vec4 texture_coords{0, 0, 0, 1};
+};
+
+// Everything rasterization needs, snapshot once per draw call from the
+// context; it selects the specialised fragment path for the current state.
+struct DrawState;
+
+// Builds (or reuses, when nothing changed) the draw state for ctx.
+const DrawState& prepare(Context& ctx);
+
+void triangle(const DrawState& ds, const Vertex& a, const Vertex& b, const Vertex& c);
+void line(const DrawState& ds, const Vertex& a, const Vertex& b);
+void point(const DrawState& ds, const Vertex& a);
+
+// Limits within which geometry/ may hand over unclipped x, y (window pixels):
+// primitives reaching past them are clipped against the side planes first.
+inline constexpr float kGuardBand = 8192.0f;
+
+}  // namespace raster
+}  // namespace utahgl

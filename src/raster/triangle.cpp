@@ -1,0 +1,37 @@
+// §3.5 polygon rasterization.
+#include <utility>
+
+#include "raster/attributes.h"
+#include "raster/coverage.h"
+#include "raster/draw_state.h"
+
+namespace utahgl::raster {
+
+void triangle(const DrawState& ds, const Vertex& a, const Vertex& b, const Vertex& c) {
+  const Vertex* v[3] = {&a, &b, &c};
+  FixedPoint p[3];
+  for (int i = 0; i < 3; ++i) {
+    if (!snap(ds, v[i]->x, v[i]->y, &p[i])) return;
+  }
+  const int64_t area = cross(p[0], p[1], p[2]);
+  if (area == 0) return;  // degenerate after snapping: covers no pixel centre
+  if (area < 0) {
+    // Either orientation arrives (geometry/ has culled); edges want counter-clockwise.
+    std::swap(p[1], p[2]);
+    std::swap(v[1], v[2]);
+  }
+  const PixelRect box = pixel_bounds(p, 3, ds.bounds);
+  if (box.empty()) return;
+
+  const std::array<EdgePlane, 3> edges = {edge(p[0], p[1]), edge(p[1], p[2]), edge(p[2], p[0])};
+  // Attributes come from the snapped positions, so they agree with coverage
+  // and the solve never divides by zero.
+  double x[3], y[3];
+  for (int i = 0; i < 3; ++i) {
+    x[i] = static_cast<double>(p[i].x) / kSubpixelOne;
+    y[i] = static_cast<double>(p[i].y) / kSubpixelOne;
+  }
+  rasterize(ds, edges, box, triangle_attributes(x, y, v));
+}
+
+}  // namespace utahgl::raster

@@ -1,0 +1,190 @@
+// The GL context: one struct per state table of the GL 1.5 specification
+// (chapter 6), fields named after the GL_ names, defaults as the tables give.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "state/limits.h"
+#include "state/matrix_stack.h"
+#include "state/vertex_batch.h"
+
+namespace utahgl {
+
+struct Framebuffer;
+
+// Table 6.5: current values and associated data.
+struct CurrentState {
+  glm::vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
+  glm::vec4 texture_coords{0.0f, 0.0f, 0.0f, 1.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};
+  float index = 1.0f;
+  bool edge_flag = true;
+};
+
+// Table 6.4: transformation state.
+struct TransformState {
+  GLenum matrix_mode = GL_MODELVIEW;
+  MatrixStack modelview{kMaxModelviewStackDepth};
+  MatrixStack projection{kMaxProjectionStackDepth};
+  MatrixStack texture{kMaxTextureStackDepth};
+  std::array<GLint, 4> viewport{0, 0, 0, 0};  // x, y, width, height
+  std::array<double, 2> depth_range{0.0, 1.0};
+  bool normalize = false;
+  bool rescale_normal = false;
+};
+
+// Table 6.11: per-light state; position and spot direction in eye coordinates.
+struct Light {
+  glm::vec4 ambient{0.0f, 0.0f, 0.0f, 1.0f};
+  glm::vec4 diffuse{0.0f, 0.0f, 0.0f, 1.0f};
+  glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};
+  glm::vec4 position{0.0f, 0.0f, 1.0f, 0.0f};
+  glm::vec3 spot_direction{0.0f, 0.0f, -1.0f};
+  float spot_exponent = 0.0f;
+  float spot_cutoff = 180.0f;
+  float constant_attenuation = 1.0f;
+  float linear_attenuation = 0.0f;
+  float quadratic_attenuation = 0.0f;
+  bool enabled = false;
+};
+
+// Table 6.10: material parameters, one per face.
+struct Material {
+  glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
+  glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
+  glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};
+  glm::vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};
+  float shininess = 0.0f;
+  glm::vec3 color_indexes{0.0f, 1.0f, 1.0f};  // ambient, diffuse, specular (index mode)
+};
+
+enum Face { kFront = 0, kBack = 1 };
+
+// Tables 6.9-6.11: colouring and lighting.
+struct LightingState {
+  bool lighting = false;
+  std::array<Light, kMaxLights> light{};
+  std::array<Material, 2> material{};
+  glm::vec4 light_model_ambient{0.2f, 0.2f, 0.2f, 1.0f};
+  bool light_model_local_viewer = false;
+  bool light_model_two_side = false;
+  GLenum light_model_color_control = GL_SINGLE_COLOR;
+  bool color_material = false;
+  GLenum color_material_face = GL_FRONT_AND_BACK;
+  GLenum color_material_parameter = GL_AMBIENT_AND_DIFFUSE;
+  GLenum shade_model = GL_SMOOTH;
+
+  LightingState() {
+    light[0].diffuse = glm::vec4(1.0f);
+    light[0].specular = glm::vec4(1.0f);
+  }
+};
+
+// Table 6.12: rasterization (polygons).
+struct PolygonState {
+  bool cull_face = false;
+  GLenum cull_face_mode = GL_BACK;
+  GLenum front_face = GL_CCW;
+};
+
+// Tables 6.16-6.17: depth test and framebuffer control.
+struct DepthState {
+  bool depth_test = false;
+  GLenum depth_func = GL_LESS;
+  bool depth_writemask = true;
+  double depth_clear_value = 1.0;
+};
+
+struct ColorBufferState {
+  glm::vec4 color_clear_value{0.0f, 0.0f, 0.0f, 0.0f};
+  std::array<bool, 4> color_writemask{true, true, true, true};
+  bool dither = true;
+};
+
+// Tables 6.18-6.19: pixel storage, one set for packing and one for unpacking.
+struct PixelStoreState {
+  bool swap_bytes = false;
+  bool lsb_first = false;
+  GLint row_length = 0;
+  GLint skip_rows = 0;
+  GLint skip_pixels = 0;
+  GLint alignment = 4;
+  GLint image_height = 0;  // 1.2, for 3D images
+  GLint skip_images = 0;
+};
+
+
+// Table 6.25: hints.
+struct HintState {
+  GLenum perspective_correction_hint = GL_DONT_CARE;
+  GLenum point_smooth_hint = GL_DONT_CARE;
+  GLenum line_smooth_hint = GL_DONT_CARE;
+  GLenum polygon_smooth_hint = GL_DONT_CARE;
+  GLenum fog_hint = GL_DONT_CARE;
+};
+
+// glBegin/glEnd bookkeeping (§2.6).
+struct BeginEndState {
+  bool inside = false;
+  GLenum mode = 0;
+  VertexBatch batch;
+};
+
+// Dirty bits for lazily derived state.
+enum Dirty : uint32_t {
+  kDirtyMatrices = 1u << 0,
+  kDirtyLighting = 1u << 1,
+  kDirtyViewport = 1u << 2,
+  kDirtyFragment = 1u << 3,
+  kDirtyAll = ~0u,
+};
+
+// Derived state, recomputed when a dirty bit says so (never per vertex).
+struct DerivedState {
+  glm::mat4 modelview_projection{1.0f};
+  glm::mat3 normal_matrix{1.0f};  // inverse transpose of the modelview's upper 3x3
+  float rescale_factor = 1.0f;    // §2.11.3
+};
+
+struct Context {
+  CurrentState current;
+  TransformState transform;
+  LightingState lighting;
+  PolygonState polygon;
+  DepthState depth;
+  ColorBufferState color_buffer;
+  PixelStoreState pack;
+  PixelStoreState unpack;
+  HintState hints;
+  BeginEndState begin_end;
+
+  GLenum error = GL_NO_ERROR;
+  uint32_t dirty = kDirtyAll;
+  DerivedState derived;
+
+  Framebuffer* draw_framebuffer = nullptr;
+  bool viewport_initialized = false;  // first MakeCurrent sets viewport to the buffer size
+
+  // Test hook (UTAHGL_DEBUG_SUBPIXEL_SHIFT): window-space offset in 1/256 pixel,
+  // added after snapping, so the conformance runner can tell edge pixels.
+  int debug_subpixel_shift_x = 0;
+  int debug_subpixel_shift_y = 0;
+};
+
+// §2.5: only the first error is kept until glGetError reads it.
+inline void record_error(Context& ctx, GLenum error) {
+  if (ctx.error == GL_NO_ERROR) ctx.error = error;
+}
+
+// The calling thread's current context, or nullptr.
+Context* current_context();
+void set_current_context(Context* ctx);
+
+}  // namespace utahgl

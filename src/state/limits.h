@@ -1,0 +1,14 @@
+// Implementation-dependent values (GL 1.5 §6.2, table 6.30 ff.).
+#pragma once
+
+namespace utahgl {
+
+inline constexpr int kMaxLights = 8;
+inline constexpr int kMaxModelviewStackDepth = 32;
+inline constexpr int kMaxProjectionStackDepth = 4;
+inline constexpr int kMaxTextureStackDepth = 4;
+inline constexpr int kMaxViewportDim = 16384;
+inline constexpr int kSubpixelBits = 8;
+inline constexpr int kMaxFramebufferDim = 16384;
+
+}  // namespace utahgl

@@ -1,0 +1,16 @@
+# utahgl_tests: one GoogleTest executable for every unit test under tests/.
+# It links the library's objects rather than libutahgl.so, so internal tests
+# (tests/geometry, tests/raster, ...) can reach functions the export map hides;
+# tests/api and tests/platform use only the public headers.
+include(GoogleTest)
+
+file(GLOB_RECURSE UTAHGL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+
+add_executable(utahgl_tests ${UTAHGL_TEST_SOURCES})
+target_include_directories(utahgl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(utahgl_tests PRIVATE utahgl_objects GTest::gtest_main glm::glm
+                                           Threads::Threads)
+
+gtest_discover_tests(utahgl_tests
+  PROPERTIES LABELS unit
+  DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,81 @@
+// §2.6.1 primitive assembly; the provoking vertex (table 2.12) comes last.
+#include <gtest/gtest.h>
+
+#include "geometry/assembly.h"
+
+namespace utahgl::geometry {
+namespace {
+
+using E = std::vector<uint32_t>;
+
+E assembled(GLenum mode, uint32_t count) {
+  E e;
+  assemble(mode, count, e);
+  return e;
+}
+
+TEST(Assembly, Points) {
+  EXPECT_EQ(assembled(GL_POINTS, 3), (E{0, 1, 2}));
+  EXPECT_EQ(vertices_per_primitive(GL_POINTS), 1);
+}
+
+TEST(Assembly, Lines) {
+  EXPECT_EQ(assembled(GL_LINES, 5), (E{0, 1, 2, 3}));  // the odd vertex is dropped
+  EXPECT_EQ(assembled(GL_LINES, 1), E{});
+  EXPECT_EQ(vertices_per_primitive(GL_LINES), 2);
+}
+
+TEST(Assembly, LineStrip) {
+  EXPECT_EQ(assembled(GL_LINE_STRIP, 4), (E{0, 1, 1, 2, 2, 3}));
+  EXPECT_EQ(assembled(GL_LINE_STRIP, 1), E{});
+  EXPECT_EQ(vertices_per_primitive(GL_LINE_STRIP), 2);
+}
+
+TEST(Assembly, LineLoopClosesOnTheFirstVertex) {
+  EXPECT_EQ(assembled(GL_LINE_LOOP, 3), (E{0, 1, 1, 2, 2, 0}));
+  EXPECT_EQ(assembled(GL_LINE_LOOP, 2), (E{0, 1, 1, 0}));
+  EXPECT_EQ(assembled(GL_LINE_LOOP, 1), E{});
+  EXPECT_EQ(vertices_per_primitive(GL_LINE_LOOP), 2);
+}
+
+TEST(Assembly, Triangles) {
+  EXPECT_EQ(assembled(GL_TRIANGLES, 8), (E{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(assembled(GL_TRIANGLES, 2), E{});
+  EXPECT_EQ(vertices_per_primitive(GL_TRIANGLES), 3);
+}
+
+TEST(Assembly, TriangleStripKeepsWindingAndProvokesWithILast) {
+  EXPECT_EQ(assembled(GL_TRIANGLE_STRIP, 5), (E{0, 1, 2, 2, 1, 3, 2, 3, 4}));
+  EXPECT_EQ(assembled(GL_TRIANGLE_STRIP, 2), E{});
+}
+
+TEST(Assembly, TriangleFan) {
+  EXPECT_EQ(assembled(GL_TRIANGLE_FAN, 5), (E{0, 1, 2, 0, 2, 3, 0, 3, 4}));
+  EXPECT_EQ(assembled(GL_TRIANGLE_FAN, 2), E{});
+}
+
+TEST(Assembly, QuadsProvokeWithTheFourthVertex) {
+  EXPECT_EQ(assembled(GL_QUADS, 11), (E{0, 1, 3, 1, 2, 3, 4, 5, 7, 5, 6, 7}));
+  EXPECT_EQ(assembled(GL_QUADS, 3), E{});
+  EXPECT_EQ(vertices_per_primitive(GL_QUADS), 3);
+}
+
+TEST(Assembly, QuadStripProvokesWithTheLastOfEachQuad) {
+  EXPECT_EQ(assembled(GL_QUAD_STRIP, 7), (E{2, 0, 3, 0, 1, 3, 4, 2, 5, 2, 3, 5}));
+  EXPECT_EQ(assembled(GL_QUAD_STRIP, 3), E{});
+}
+
+TEST(Assembly, PolygonProvokesWithTheFirstVertex) {
+  EXPECT_EQ(assembled(GL_POLYGON, 5), (E{1, 2, 0, 2, 3, 0, 3, 4, 0}));
+  EXPECT_EQ(assembled(GL_POLYGON, 2), E{});
+  EXPECT_EQ(vertices_per_primitive(GL_POLYGON), 3);
+}
+
+TEST(Assembly, ReplacesPreviousContents) {
+  E e{7, 7, 7};
+  assemble(GL_POINTS, 1, e);
+  EXPECT_EQ(e, E{0});
+}
+
+}  // namespace
+}  // namespace utahgl::geometry
