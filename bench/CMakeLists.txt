@@ -16,6 +16,7 @@ target_link_libraries(bench-mesa PRIVATE PkgConfig::OSMESA benchmark::benchmark 
 add_custom_target(bench
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare.py
           --utahgl $<TARGET_FILE:bench-utahgl> --mesa $<TARGET_FILE:bench-mesa>
+          --build-type ${CMAKE_BUILD_TYPE}
   DEPENDS bench-utahgl bench-mesa
   USES_TERMINAL
   VERBATIM

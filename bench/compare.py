@@ -50,6 +50,7 @@ def main():
     parser.add_argument("--utahgl", required=True, help="path to bench-utahgl")
     parser.add_argument("--mesa", required=True, help="path to bench-mesa")
     parser.add_argument("--json", help="also write both raw reports to this file")
+    parser.add_argument("--build-type", default="?", help="CMAKE_BUILD_TYPE, for the header")
     parser.add_argument("extra", nargs="*", help="flags passed to both binaries (after --)")
     args = parser.parse_args()
 
@@ -72,7 +73,7 @@ def main():
     lp_threads = os.environ.get("LP_NUM_THREADS", f"default ({os.cpu_count()} CPUs)")
     print(f"machine: {m_ctx.get('num_cpus', '?')} CPUs, "
           f"{m_ctx.get('mhz_per_cpu', '?')} MHz; llvmpipe threads: {lp_threads}; "
-          f"build: {u_ctx.get('library_build_type', '?')} benchmark library")
+          f"utahgl build: {args.build_type}")
     print()
 
     u_fps, m_fps = fps_by_scene(utahgl), fps_by_scene(mesa)

@@ -30,7 +30,29 @@ static int open_context(int width, int height, int depth_bits) {
   return 1;
 }
 
+/* UTAHGL_BENCH_DUMP=DIR: the last frame of each scene goes to DIR/<scene>.ppm,
+ * to check by eye that both libraries drew the same picture. */
+static void dump_frame(const char *name) {
+  const char *dir = getenv("UTAHGL_BENCH_DUMP");
+  char path[1024];
+  FILE *f;
+  int y, x;
+  if (!dir || !g_buffer) return;
+  glFinish();
+  snprintf(path, sizeof path, "%s/%s.ppm", dir, name);
+  f = fopen(path, "wb");
+  if (!f) return;
+  fprintf(f, "P6\n%d %d\n255\n", g_width, g_height);
+  for (y = g_height - 1; y >= 0; --y) /* OSMESA_Y_UP: row 0 is the bottom */
+    for (x = 0; x < g_width; ++x) fwrite(g_buffer + ((size_t)y * g_width + x) * 4, 1, 3, f);
+  fclose(f);
+}
+
+static const char *g_open_name;
+
 void bench_scene_close(void) {
+  if (g_open_name) dump_frame(g_open_name);
+  g_open_name = NULL;
   if (g_ctx) {
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(g_ctx);
@@ -226,7 +248,11 @@ static const scene g_scenes[] = {
 int bench_scene_count(void) { return (int)(sizeof g_scenes / sizeof g_scenes[0]); }
 const char *bench_scene_name(int i) { return g_scenes[i].name; }
 const char *bench_scene_description(int i) { return g_scenes[i].description; }
-int bench_scene_open(int i) { return g_scenes[i].open(); }
+int bench_scene_open(int i) {
+  if (!g_scenes[i].open()) return 0;
+  g_open_name = g_scenes[i].name;
+  return 1;
+}
 
 void bench_scene_frame(int i) {
   g_scenes[i].frame();

@@ -1,5 +1,6 @@
 # conformance.scene-list: every driver's --list must equal scenes.txt (names, in order).
 # Usage: cmake -DLIST=scenes.txt "-DDRIVERS=drv1;drv2" -P check_scene_list.cmake
+cmake_policy(VERSION 3.25)
 file(STRINGS ${LIST} _expected REGEX "^[a-z0-9_]+$")
 foreach(_driver IN LISTS DRIVERS)
   execute_process(

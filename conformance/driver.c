@@ -40,8 +40,7 @@ void __wrap_glViewport(GLint x, GLint y, GLsizei w, GLsizei h);
 void __wrap_glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
   __real_glViewport(x, y, w, h);
   if (g_viewport_indexed && w >= 0 && h >= 0) {
-    g_viewport_indexed(0, (GLfloat)x + g_shift_x, (GLfloat)y + g_shift_y, (GLfloat)w,
-                       (GLfloat)h);
+    g_viewport_indexed(0, (GLfloat)x + g_shift_x, (GLfloat)y + g_shift_y, (GLfloat)w, (GLfloat)h);
   }
 }
 
@@ -64,18 +63,12 @@ int scene_w, scene_h;
 
 static const char *format_name(GLenum f) {
   switch (f) {
-    case OSMESA_RGBA:
-      return "RGBA";
-    case OSMESA_BGRA:
-      return "BGRA";
-    case OSMESA_ARGB:
-      return "ARGB";
-    case OSMESA_RGB:
-      return "RGB";
-    case OSMESA_BGR:
-      return "BGR";
-    default:
-      return "?";
+    case OSMESA_RGBA: return "RGBA";
+    case OSMESA_BGRA: return "BGRA";
+    case OSMESA_ARGB: return "ARGB";
+    case OSMESA_RGB: return "RGB";
+    case OSMESA_BGR: return "BGR";
+    default: return "?";
   }
 }
 
@@ -103,18 +96,10 @@ static void convert(const unsigned char *buf, GLenum format, int w, int h, int s
     unsigned char *o = out + (size_t)y * w * 4;
     for (int x = 0; x < w; ++x, row += bpp, o += 4) {
       switch (format) {
-        case OSMESA_BGRA:
-          o[0] = row[2], o[1] = row[1], o[2] = row[0], o[3] = row[3];
-          break;
-        case OSMESA_ARGB:
-          o[0] = row[1], o[1] = row[2], o[2] = row[3], o[3] = row[0];
-          break;
-        case OSMESA_RGB:
-          o[0] = row[0], o[1] = row[1], o[2] = row[2], o[3] = 255;
-          break;
-        case OSMESA_BGR:
-          o[0] = row[2], o[1] = row[1], o[2] = row[0], o[3] = 255;
-          break;
+        case OSMESA_BGRA: o[0] = row[2], o[1] = row[1], o[2] = row[0], o[3] = row[3]; break;
+        case OSMESA_ARGB: o[0] = row[1], o[1] = row[2], o[2] = row[3], o[3] = row[0]; break;
+        case OSMESA_RGB: o[0] = row[0], o[1] = row[1], o[2] = row[2], o[3] = 255; break;
+        case OSMESA_BGR: o[0] = row[2], o[1] = row[1], o[2] = row[0], o[3] = 255; break;
         default: /* OSMESA_RGBA */
           o[0] = row[0], o[1] = row[1], o[2] = row[2], o[3] = row[3];
           break;
@@ -127,6 +112,13 @@ static int render(const scene *s, const char *out_path) {
   int w = s->width, h = s->height;
   int stride = s->row_length > w ? s->row_length : w;
   GLenum format = s->format;
+#ifdef CONFORMANCE_MESA
+  /* Mesa 22's gallium OSMesa rejects OSMESA_BGR, and llvmpipe scrambles OSMESA_RGB buffers
+   * (pixels in the wrong places once anything but a clear is drawn). The reference for the
+   * 3-byte formats is therefore the same scene rendered as OSMESA_RGBA, its alpha set to 255
+   * as a buffer without alpha would read (the output is RGBA8 either way). */
+  if (format == OSMESA_RGB || format == OSMESA_BGR) format = OSMESA_RGBA;
+#endif
   OSMesaContext ctx = OSMesaCreateContextExt(format, s->depth_bits, 0, 0, NULL);
   if (!ctx) {
     fprintf(stderr, "%s: OSMesaCreateContextExt failed\n", s->name);
@@ -135,18 +127,6 @@ static int render(const scene *s, const char *out_path) {
   unsigned char *buf = calloc((size_t)stride * h, 4);
   unsigned char *out = calloc((size_t)w * h, 4);
   if (!buf || !out) return 4;
-#ifdef CONFORMANCE_MESA
-  /* Mesa 22's gallium OSMesa rejects OSMESA_BGR, and llvmpipe scrambles OSMESA_RGB buffers
-   * (pixels in the wrong places once anything but a clear is drawn). The reference for the
-   * 3-byte formats is therefore the same scene rendered as OSMESA_RGBA, its alpha set to 255
-   * as a buffer without alpha would read (the output is RGBA8 either way). */
-  if (format == OSMESA_RGB || format == OSMESA_BGR) {
-    OSMesaDestroyContext(ctx);
-    format = OSMESA_RGBA;
-    ctx = OSMesaCreateContextExt(format, s->depth_bits, 0, 0, NULL);
-    if (!ctx) return 4;
-  }
-#endif
   GLboolean ok = OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, w, h);
   if (!ok) {
     fprintf(stderr, "%s: OSMesaMakeCurrent failed\n", s->name);

@@ -1,7 +1,7 @@
 // utahgl conformance suite: the runner.
 //
 //   conformance-runner --utahgl <exe> --mesa <exe> --out <dir> [--scene NAME | --all]
-//                      [--report] [--jobs N]
+//                      [--report] [--jobs N] [--exit-zero]
 //
 // For each scene: render it with both drivers (utahgl's and Mesa's, the reference), compare
 // the RGBA8 images and print one table row. A scene passes when at least 99.9% of its pixels
@@ -10,18 +10,18 @@
 // an edge mismatch (listed, not a failure) when the utahgl render, moved by 1/256 pixel in any
 // of the 8 directions (UTAHGL_DEBUG_SUBPIXEL_SHIFT="dx,dy"), changes that pixel's coverage:
 // the pixel centre lies within 1/256 pixel of an edge. Scenes with a documented deviation are
-// reported but never fail. The exit status is 1 when a scene failed, 2 on usage errors.
+// reported but never fail. The exit status is 1 when a scene failed (0 with --exit-zero), 2 on
+// usage errors.
 //
 // With --report, <dir>/index.html shows every scene's table row, description, deviation and
 // the utahgl, Mesa and amplified difference images side by side.
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include <algorithm>
 #include <array>
@@ -57,14 +57,33 @@ constexpr int kTimeoutSeconds = 60;      // per driver process
 
 struct Job {
   std::vector<std::string> argv;
-  std::string log_path;   // stdout and stderr of the child
-  std::string env;        // "NAME=value" added to the environment, or empty
-  int status = -1;        // exit status; 128 + signal; -1 could not start; -2 timeout
+  std::string log_path;  // stdout and stderr of the child
+  std::string env;       // "NAME=value" added to the environment, or empty
+  int status = -1;       // exit status; 128 + signal; -1 could not start; -2 timeout
   pid_t pid = -1;
   std::chrono::steady_clock::time_point start;
 };
 
+extern "C" char **environ;
+
+// Everything the child needs is built before fork(): the runner has threads (OpenImageIO's
+// pool), so the child may only make async-signal-safe calls before execve().
 void start(Job &job) {
+  std::vector<std::string> env_strings;
+  std::string name = job.env.substr(0, job.env.find('='));
+  for (char **e = environ; *e; ++e) {
+    if (job.env.empty() || std::strncmp(*e, (name + "=").c_str(), name.size() + 1) != 0) {
+      env_strings.emplace_back(*e);
+    }
+  }
+  if (!job.env.empty()) env_strings.push_back(job.env);
+  std::vector<char *> envp, args;
+  for (auto &e : env_strings) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  for (auto &a : job.argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  const std::string error = "cannot execute " + job.argv[0] + "\n";
+
   job.start = std::chrono::steady_clock::now();
   job.pid = fork();
   if (job.pid == 0) {
@@ -74,15 +93,9 @@ void start(Job &job) {
       dup2(fd, STDERR_FILENO);
       close(fd);
     }
-    if (!job.env.empty()) {
-      auto eq = job.env.find('=');
-      setenv(job.env.substr(0, eq).c_str(), job.env.substr(eq + 1).c_str(), 1);
-    }
-    std::vector<char *> args;
-    for (auto &a : job.argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    std::fprintf(stderr, "cannot execute %s: %s\n", args[0], std::strerror(errno));
+    execve(args[0], args.data(), envp.data());
+    ssize_t ignored = write(STDERR_FILENO, error.data(), error.size());
+    (void)ignored;
     _exit(127);
   }
 }
@@ -243,7 +256,8 @@ struct Result {
   SceneInfo scene;
   std::string verdict;  // PASS, FAIL, DEVIATION
   std::vector<std::string> notes;
-  bool have_images = false;
+  bool have_images = false;  // both images, compared
+  bool have_mesa = false;    // at least the reference
   Image utahgl, mesa;
   double identical = 0, within1 = 0, within2 = 0;
   int max_diff = 0;
@@ -284,20 +298,11 @@ std::string html_escape(const std::string &s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
     }
   }
   return out;
@@ -320,15 +325,17 @@ bool write_png(const ImageBuf &src, const std::string &path, int k) {
 }
 
 void write_images(const Result &r, const fs::path &dir) {
-  int k = upscale_factor(r.utahgl.w, r.utahgl.h);
+  int k = upscale_factor(r.mesa.w, r.mesa.h);
   // Colour images without alpha (alpha differences still count in the metrics and diff).
   for (const auto &[img, tag] : {std::pair{&r.utahgl, "utahgl"}, std::pair{&r.mesa, "mesa"}}) {
+    if (img->px.empty()) continue;
     ImageBuf rgb = IBA::channels(to_imagebuf(*img), 3, {0, 1, 2});
     write_png(rgb, (dir / (r.scene.name + "." + tag + ".png")).string(), k);
   }
+  if (!r.have_images) return;
   // |a - b| x 32 (max over channels, as grey), coverage mismatches in colour.
-  ImageBuf diff = IBA::mul(IBA::maxchan(IBA::absdiff(to_imagebuf(r.utahgl), to_imagebuf(r.mesa))),
-                           32.0f);
+  ImageBuf diff =
+      IBA::mul(IBA::maxchan(IBA::absdiff(to_imagebuf(r.utahgl), to_imagebuf(r.mesa))), 32.0f);
   diff = IBA::channels(diff, 3, {0, 0, 0});
   for (const Mismatch &m : r.mismatches) {
     const float real[3] = {1.0f, 0.0f, 0.0f}, edge[3] = {1.0f, 1.0f, 0.0f};
@@ -384,24 +391,28 @@ void write_report(const std::vector<Result> &results, const fs::path &dir, int p
          << " &mdash; " << r.verdict << "</h2>\n<p>" << html_escape(s.description) << "</p>\n"
          << "<p><small>" << s.width << "&times;" << s.height << ", OSMESA_" << s.format << ", "
          << s.depth_bits << "-bit depth, background rgba(" << int(s.background[0]) << ", "
-         << int(s.background[1]) << ", " << int(s.background[2]) << ", "
-         << int(s.background[3]) << ")</small></p>\n";
+         << int(s.background[1]) << ", " << int(s.background[2]) << ", " << int(s.background[3])
+         << ")</small></p>\n";
     if (!s.deviation.empty()) {
       html << "<p class=\"deviation\"><b>Documented deviation:</b> " << html_escape(s.deviation)
            << "</p>\n";
     }
     for (const std::string &n : r.notes) html << "<p class=\"note\">" << html_escape(n) << "</p>\n";
+    if (r.have_mesa && !r.have_images) {
+      int k = upscale_factor(s.width, s.height);
+      html << "<figure><img src=\"" << s.name << ".mesa.png\" width=\"" << s.width * k
+           << "\" height=\"" << s.height * k
+           << "\" alt=\"mesa\"><figcaption>Mesa (reference)</figcaption></figure>\n";
+    }
     if (r.have_images) {
-      html << "<p>identical " << percent(r.identical) << "%, within 1 level "
-           << percent(r.within1) << "%, within 2 levels " << percent(r.within2)
-           << "%, largest difference " << r.max_diff << "; coverage mismatches: " << r.edge
-           << " at edges, " << r.real << " real.</p>\n";
+      html << "<p>identical " << percent(r.identical) << "%, within 1 level " << percent(r.within1)
+           << "%, within 2 levels " << percent(r.within2) << "%, largest difference " << r.max_diff
+           << "; coverage mismatches: " << r.edge << " at edges, " << r.real << " real.</p>\n";
       int k = upscale_factor(s.width, s.height);
       for (const char *tag : {"utahgl", "mesa", "diff"}) {
-        html << "<figure><img src=\"" << s.name << "." << tag << ".png\" width=\""
-             << s.width * k << "\" height=\"" << s.height * k << "\" alt=\"" << tag
-             << "\"><figcaption>"
-             << (std::strcmp(tag, "diff") == 0 ? "|utahgl &minus; Mesa| &times; 32"
+        html << "<figure><img src=\"" << s.name << "." << tag << ".png\" width=\"" << s.width * k
+             << "\" height=\"" << s.height * k << "\" alt=\"" << tag << "\"><figcaption>"
+             << (std::strcmp(tag, "diff") == 0   ? "|utahgl &minus; Mesa| &times; 32"
                  : std::strcmp(tag, "mesa") == 0 ? "Mesa (reference)"
                                                  : "utahgl")
              << "</figcaption></figure>\n";
@@ -430,14 +441,14 @@ void write_report(const std::vector<Result> &results, const fs::path &dir, int p
 
 struct Options {
   std::string utahgl, mesa, out, scene;
-  bool all = false, report = false;
+  bool all = false, report = false, exit_zero = false;
   int jobs = 2;
 };
 
 int usage(const char *argv0) {
   std::fprintf(stderr,
                "usage: %s --utahgl <exe> --mesa <exe> --out <dir> [--scene NAME | --all] "
-               "[--report] [--jobs N]\n",
+               "[--report] [--jobs N] [--exit-zero]\n",
                argv0);
   return 2;
 }
@@ -486,10 +497,13 @@ Result run_scene(const Options &opt, const SceneInfo &scene, const fs::path &dir
     utahgl.reset();
   }
   if (jobs[1].status != 0) ok = false;  // a reference that raised a GL error is a scene bug
-  if (mesa && utahgl) {
+  if (mesa) {
+    r.have_mesa = true;
+    r.mesa = std::move(*mesa);
+  }
+  if (r.have_mesa && utahgl) {
     r.have_images = true;
     r.utahgl = std::move(*utahgl);
-    r.mesa = std::move(*mesa);
     compare(r);
   }
 
@@ -510,9 +524,9 @@ Result run_scene(const Options &opt, const SceneInfo &scene, const fs::path &dir
     }
     int usable = 0, done = 0;
     for (size_t first = 0; first < shifts.size(); first += static_cast<size_t>(opt.jobs)) {
-      std::vector<Job> batch(shifts.begin() + static_cast<std::ptrdiff_t>(first),
-                             shifts.begin() + static_cast<std::ptrdiff_t>(std::min(
-                                                  shifts.size(), first + opt.jobs)));
+      std::vector<Job> batch(
+          shifts.begin() + static_cast<std::ptrdiff_t>(first),
+          shifts.begin() + static_cast<std::ptrdiff_t>(std::min(shifts.size(), first + opt.jobs)));
       run_all(batch, opt.jobs);
       for (Job &j : batch) {
         ++done;
@@ -598,6 +612,8 @@ int main(int argc, char **argv) {
       opt.all = true;
     } else if (a == "--report") {
       opt.report = true;
+    } else if (a == "--exit-zero") {
+      opt.exit_zero = true;
     } else {
       return usage(argv[0]);
     }
@@ -615,16 +631,24 @@ int main(int argc, char **argv) {
     return 2;
   }
 
-  // Scene metadata comes from the reference driver (both are built from the same tables).
-  std::vector<Job> describe(1);
-  describe[0].argv = {opt.mesa, "--describe"};
-  describe[0].log_path = (dir / "scenes.tsv").string();
-  run_all(describe, 1);
-  auto scenes = describe[0].status == 0 ? parse_describe(read_text(describe[0].log_path))
-                                        : std::nullopt;
+  // Scene metadata: both drivers are built from the same tables; ask utahgl's first (it
+  // starts faster), Mesa's if that fails. The file is per process: ctest runs several
+  // runners on one directory at once.
+  std::optional<std::vector<SceneInfo>> scenes;
+  int describe_status_code = 0;
+  for (const std::string &exe : {opt.utahgl, opt.mesa}) {
+    std::vector<Job> describe(1);
+    describe[0].argv = {exe, "--describe"};
+    describe[0].log_path = (dir / (".scenes." + std::to_string(getpid()) + ".tsv")).string();
+    run_all(describe, 1);
+    describe_status_code = describe[0].status;
+    if (describe[0].status == 0) scenes = parse_describe(read_text(describe[0].log_path));
+    fs::remove(describe[0].log_path, ec);
+    if (scenes && !scenes->empty()) break;
+  }
   if (!scenes || scenes->empty()) {
     std::fprintf(stderr, "%s --describe failed (%s)\n", opt.mesa.c_str(),
-                 describe_status(describe[0].status).c_str());
+                 describe_status(describe_status_code).c_str());
     return 2;
   }
   std::vector<SceneInfo> selected;
@@ -649,7 +673,7 @@ int main(int argc, char **argv) {
       ++passed;
       deviations += r.verdict == "DEVIATION";
     }
-    if (opt.report && r.have_images) write_images(r, dir);
+    if (opt.report && r.have_mesa) write_images(r, dir);
     // Keep memory small: the report needs only the metrics from here on.
     r.utahgl.px.clear();
     r.mesa.px.clear();
@@ -661,5 +685,5 @@ int main(int argc, char **argv) {
   }
   if (deviations > 0) std::printf("%d of the passed are documented deviations\n", deviations);
   std::printf("%d passed, %d failed\n", passed, failed);
-  return failed == 0 ? 0 : 1;
+  return failed == 0 || opt.exit_zero ? 0 : 1;
 }

@@ -49,11 +49,12 @@ static void draw_clip_near(void) {
 static void draw_clip_far(void) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
-  projection(1.0, 6.0);
-  colour_floor(-0.8f, -14.0f, -1.5f); /* crosses the far plane (z = -6) */
-  glTranslatef(-0.2f, 0.4f, -5.8f);
-  glRotatef(-30.0f, 1.0f, 0.0f, 0.0f);
-  lit_torus(); /* its back half is beyond the far plane */
+  projection(1.0, 5.25);
+  colour_floor(-0.8f, -14.0f, -1.5f); /* crosses the far plane (z = -5.25) */
+  /* A torus lying almost flat: its far part is beyond the far plane, cut open. */
+  glTranslatef(-0.1f, 0.1f, -4.9f);
+  glRotatef(-62.0f, 1.0f, 0.0f, 0.0f);
+  lit_torus();
 }
 
 static void draw_clip_sides(void) {
@@ -135,9 +136,11 @@ static void draw_clip_behind_eye(void) {
   glEnd();
 }
 
-#define CLIP(nm, w, h, fn, desc) \
-  {.name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
-   .depth_bits = 24, .draw = fn, .clear = SCENE_BG}
+#define CLIP(nm, w, h, fn, desc)                                                     \
+  {                                                                                  \
+    .name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
+    .depth_bits = 24, .draw = fn, .clear = SCENE_BG                                  \
+  }
 
 const scene clipping_scenes[] = {
     CLIP("clip_near", 160, 128, draw_clip_near,

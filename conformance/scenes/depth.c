@@ -29,7 +29,7 @@ static void half_plane(int right) {
 
 /* --- depth_funcs -------------------------------------------------------------------------- */
 static void draw_depth_funcs(void) {
-  static const GLenum funcs[8] = {GL_NEVER, GL_LESS,     GL_EQUAL,  GL_LEQUAL,
+  static const GLenum funcs[8] = {GL_NEVER,   GL_LESS,     GL_EQUAL,  GL_LEQUAL,
                                   GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -183,12 +183,14 @@ static void draw_interpenetrating(void) {
   shape_sphere(0.45f, 32, 16, 0);
 }
 
-#define DEPTH(nm, w, h, bits, fn, desc) \
-  {.name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
-   .depth_bits = bits, .draw = fn, .clear = SCENE_BG}
+#define DEPTH(nm, w, h, bits, fn, desc)                                              \
+  {                                                                                  \
+    .name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
+    .depth_bits = bits, .draw = fn, .clear = SCENE_BG                                \
+  }
 
 const scene depth_scenes[] = {
-    DEPTH("depth_funcs", 256, 128, 24, draw_depth_funcs,
+    DEPTH("depth_funcs", 384, 192, 24, draw_depth_funcs,
           "Each glDepthFunc (NEVER, LESS, EQUAL, LEQUAL / GREATER, NOTEQUAL, GEQUAL, ALWAYS) "
           "drawing a plane over a sphere and over exactly equal depths (§4.1.6)."),
     DEPTH("depth_mask", 160, 128, 24, draw_depth_mask,

@@ -38,13 +38,16 @@ static void draw_format_frame(void) {
   shape_torus(0.8f, 0.3f, 40, 16, SHAPE_COLOR);
 }
 
-#define FMT(nm, fmt, desc, ...)                                                                \
-  {.name = nm, .description = desc, .width = 128, .height = 96, .format = fmt, .depth_bits = 24, \
-   .draw = draw_format_frame, .clear = {0.2f, 0.2f, 0.4f, 0.6f}, __VA_ARGS__}
+#define FMT(nm, fmt, desc, ...)                                                                   \
+  {                                                                                               \
+    .name = nm, .description = desc, .width = 128, .height = 96, .format = fmt, .depth_bits = 24, \
+    .draw = draw_format_frame, .clear = {0.2f, 0.2f, 0.4f, 0.6f}, __VA_ARGS__                     \
+  }
 
 const scene formats_scenes[] = {
-    FMT("format_rgba", OSMESA_RGBA, "OSMESA_RGBA buffer: bytes R, G, B, A per pixel, bottom row "
-                                    "first (OSMesaMakeCurrent)."),
+    FMT("format_rgba", OSMESA_RGBA,
+        "OSMESA_RGBA buffer: bytes R, G, B, A per pixel, bottom row "
+        "first (OSMesaMakeCurrent)."),
     FMT("format_bgra", OSMESA_BGRA, "OSMESA_BGRA buffer: bytes B, G, R, A per pixel."),
     FMT("format_argb", OSMESA_ARGB, "OSMESA_ARGB buffer: bytes A, R, G, B per pixel."),
     FMT("format_rgb", OSMESA_RGB,

@@ -157,7 +157,7 @@ static void atten_setup(int i) {
               : g_atten_pname == GL_LINEAR_ATTENUATION ? 1
                                                        : 2;
   sc_light4(GL_LIGHT0, GL_AMBIENT, 0.25f, 0.1f, 0.0f, 1.0f);
-  sc_light4(GL_LIGHT0, GL_DIFFUSE, 1.0f, 1.0f, 0.9f, 1.0f);
+  sc_light4(GL_LIGHT0, GL_DIFFUSE, 0.6f, 0.6f, 0.55f, 1.0f);
   sc_light4(GL_LIGHT0, GL_SPECULAR, 0.0f, 0.0f, 0.0f, 1.0f);
   sc_light4(GL_LIGHT0, GL_POSITION, -0.4f, 0.3f, 0.5f, 1.0f);
   /* The other two coefficients stay at a small value so the frame is not saturated. */
@@ -180,10 +180,10 @@ static void draw_light_atten_quadratic(void) {
 
 /* --- light_eight -------------------------------------------------------------------------- */
 static void draw_light_eight(void) {
-  static const float pos[8][4] = {
-      {-1.0f, 0.0f, 0.3f, 0.0f}, {1.0f, 0.0f, 0.3f, 0.0f},  {0.0f, 1.0f, 0.4f, 0.0f},
-      {0.0f, -1.0f, 0.4f, 0.0f}, {1.4f, 1.4f, 1.4f, 1.0f},  {-1.4f, -1.4f, 1.4f, 1.0f},
-      {0.0f, 0.0f, 2.5f, 1.0f},  {-1.5f, 1.5f, 0.5f, 1.0f}};
+  static const float pos[8][4] = {{-1.0f, 0.0f, 0.3f, 0.0f}, {1.0f, 0.0f, 0.3f, 0.0f},
+                                  {0.0f, 1.0f, 0.4f, 0.0f},  {0.0f, -1.0f, 0.4f, 0.0f},
+                                  {1.4f, 1.4f, 1.4f, 1.0f},  {-1.4f, -1.4f, 1.4f, 1.0f},
+                                  {0.0f, 0.0f, 2.5f, 1.0f},  {-1.5f, 1.5f, 0.5f, 1.0f}};
   static const float col[8][3] = {{0.5f, 0.0f, 0.0f}, {0.0f, 0.4f, 0.0f}, {0.0f, 0.0f, 0.6f},
                                   {0.4f, 0.4f, 0.0f}, {0.0f, 0.4f, 0.4f}, {0.4f, 0.0f, 0.4f},
                                   {0.3f, 0.3f, 0.3f}, {0.6f, 0.3f, 0.1f}};
@@ -248,17 +248,19 @@ static void draw_light_moves_with_eye(void) { draw_light_world_or_eye(0); }
 static void draw_light_local_viewer(void) {
   lit_begin();
   sc_light4(GL_LIGHT0, GL_POSITION, -0.3f, 0.5f, 1.0f, 0.0f);
-  sc_light4(GL_LIGHT0, GL_DIFFUSE, 0.4f, 0.4f, 0.5f, 1.0f);
+  sc_light4(GL_LIGHT0, GL_DIFFUSE, 0.3f, 0.3f, 0.4f, 1.0f);
+  sc_light4(GL_LIGHT0, GL_SPECULAR, 0.7f, 0.7f, 0.7f, 1.0f);
+  sc_mat4(GL_FRONT, GL_DIFFUSE, 0.6f, 0.6f, 0.6f, 1.0f);
   sc_mat4(GL_FRONT, GL_SPECULAR, 1.0f, 0.9f, 0.7f, 1.0f);
   glMaterialf(GL_FRONT, GL_SHININESS, 30.0f);
   for (int i = 0; i < 2; ++i) {
     sc_panel(i, 2, 1);
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, i);
-    sc_camera(2.6);
-    glRotatef(-20.0f, 1.0f, 0.0f, 0.0f);
+    sc_camera(3.0);
+    glRotatef(-35.0f, 1.0f, 0.0f, 0.0f);
     shape_grid(-1.2f, -1.2f, 1.2f, 1.2f, 40, 40, 0);
-    glTranslatef(0.55f, 0.3f, 0.45f);
-    shape_sphere(0.4f, 32, 16, 0);
+    glTranslatef(0.45f, 0.3f, 0.4f);
+    shape_sphere(0.35f, 32, 16, 0);
   }
 }
 
@@ -285,7 +287,7 @@ static void draw_light_separate_specular(void) {
   sc_mat4(GL_FRONT, GL_SPECULAR, 0.9f, 0.9f, 1.0f, 1.0f);
   /* A negative emission makes the primary colour negative over part of the sphere, so
    * clamping it before (separate) or after (single) adding the specular term differs. */
-  sc_mat4(GL_FRONT, GL_EMISSION, -0.45f, -0.3f, -0.2f, 1.0f);
+  sc_mat4(GL_FRONT, GL_EMISSION, -0.7f, -0.55f, -0.45f, 1.0f);
   glMaterialf(GL_FRONT, GL_SHININESS, 6.0f);
   for (int i = 0; i < 2; ++i) {
     sc_panel(i, 2, 1);
@@ -299,7 +301,8 @@ static void draw_light_separate_specular(void) {
 /* --- light_global_ambient ----------------------------------------------------------------- */
 static void global_setup(int i) {
   static const float ga[3][3] = {{0.0f, 0.0f, 0.0f}, {0.2f, 0.2f, 0.2f}, {0.5f, 0.25f, 0.6f}};
-  if (i != 1) glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (const GLfloat[4]){ga[i][0], ga[i][1], ga[i][2], 1.0f});
+  if (i != 1)
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (const GLfloat[4]){ga[i][0], ga[i][1], ga[i][2], 1.0f});
   sc_light4(GL_LIGHT0, GL_DIFFUSE, 0.5f, 0.5f, 0.5f, 1.0f);
   sc_light4(GL_LIGHT0, GL_POSITION, 1.0f, 0.5f, 0.6f, 0.0f);
   sc_mat4(GL_FRONT, GL_AMBIENT, 0.4f, 0.9f, 0.6f, 1.0f);
@@ -318,9 +321,11 @@ static void draw_light_global_ambient(void) {
   }
 }
 
-#define LIT(nm, w, h, fn, desc) \
-  {.name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
-   .depth_bits = 24, .draw = fn, .clear = SCENE_BG}
+#define LIT(nm, w, h, fn, desc)                                                      \
+  {                                                                                  \
+    .name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
+    .depth_bits = 24, .draw = fn, .clear = SCENE_BG                                  \
+  }
 
 const scene lighting_scenes[] = {
     LIT("light_ambient", 288, 96, draw_light_ambient,

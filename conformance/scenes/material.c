@@ -83,6 +83,10 @@ static void color_material_light(void) {
   sc_light4(GL_LIGHT0, GL_DIFFUSE, 0.7f, 0.7f, 0.7f, 1.0f);
   sc_light4(GL_LIGHT0, GL_SPECULAR, 0.9f, 0.9f, 0.9f, 1.0f);
   sc_light4(GL_LIGHT0, GL_POSITION, 0.3f, 1.0f, 0.9f, 0.0f);
+  glEnable(GL_LIGHT1); /* from below, for the outside of the bowl */
+  sc_light4(GL_LIGHT1, GL_DIFFUSE, 0.6f, 0.6f, 0.6f, 1.0f);
+  sc_light4(GL_LIGHT1, GL_SPECULAR, 0.6f, 0.6f, 0.6f, 1.0f);
+  sc_light4(GL_LIGHT1, GL_POSITION, -0.3f, -1.0f, 0.7f, 0.0f);
 }
 
 /* Resets both materials to neutral ones; only the tracked parameter of the selected face
@@ -120,38 +124,47 @@ static void draw_colormaterial_ambient_and_diffuse(void) {
   draw_color_material(GL_AMBIENT_AND_DIFFUSE);
 }
 
-/* colormaterial_back: glColorMaterial(GL_BACK, mode) for the five modes. The reference is
- * drawn by Mesa without colour material, with glMaterialfv(GL_BACK, mode, colour) before
- * each vertex instead (allowed between glBegin and glEnd, §2.6.3), which §2.14.3 makes
- * equivalent. */
+/* colormaterial_back: glColorMaterial(GL_BACK, mode) for the five modes. Mesa 22 lights back
+ * faces wrongly whenever their material comes from a vertex attribute (colour material on
+ * GL_BACK alone, or glMaterial(GL_BACK) between glBegin and glEnd): green and blue come out
+ * as 0 (llvmpipe) or other wrong values (softpipe); EMISSION alone is right. The reference is
+ * drawn in two culled passes that §2.14.3 makes equivalent: the front faces with no colour
+ * material, then the back faces with glColorMaterial(GL_FRONT_AND_BACK, mode), which Mesa
+ * gets right and which sets the same back material. */
 static const GLenum k_modes[5] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION,
                                   GL_AMBIENT_AND_DIFFUSE};
-static void draw_colormaterial_back(void) {
+static void colormaterial_back(int reference) {
   lit_begin();
   color_material_light();
   for (int i = 0; i < 5; ++i) {
     sc_panel(i, 5, 1);
+    if (!reference) {
+      neutral_materials();
+      glColorMaterial(GL_BACK, k_modes[i]);
+      glEnable(GL_COLOR_MATERIAL);
+      tilted_bowl(SHAPE_COLOR);
+      continue;
+    }
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
     neutral_materials();
-    glColorMaterial(GL_BACK, k_modes[i]);
+    tilted_bowl(SHAPE_COLOR);
+    glCullFace(GL_FRONT);
+    glColorMaterial(GL_FRONT_AND_BACK, k_modes[i]);
     glEnable(GL_COLOR_MATERIAL);
     tilted_bowl(SHAPE_COLOR);
+    glDisable(GL_CULL_FACE);
   }
   glDisable(GL_COLOR_MATERIAL);
 }
-static void reference_colormaterial_back(void) {
-  lit_begin();
-  color_material_light();
-  for (int i = 0; i < 5; ++i) {
-    sc_panel(i, 5, 1);
-    neutral_materials();
-    shape_material_tracking(GL_BACK, k_modes[i]);
-    tilted_bowl(SHAPE_COLOR | SHAPE_MATERIAL);
-  }
-}
+static void draw_colormaterial_back(void) { colormaterial_back(0); }
+static void reference_colormaterial_back(void) { colormaterial_back(1); }
 
-#define MAT(nm, w, h, fn, desc) \
-  {.name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
-   .depth_bits = 24, .draw = fn, .clear = SCENE_BG}
+#define MAT(nm, w, h, fn, desc)                                                      \
+  {                                                                                  \
+    .name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
+    .depth_bits = 24, .draw = fn, .clear = SCENE_BG                                  \
+  }
 
 const scene material_scenes[] = {
     MAT("material_emission", 288, 96, draw_material_emission,
@@ -180,8 +193,8 @@ const scene material_scenes[] = {
      .description =
          "glColorMaterial(GL_BACK, mode) for AMBIENT, DIFFUSE, SPECULAR, EMISSION and "
          "AMBIENT_AND_DIFFUSE: only the inside (back faces) tracks the colour (§2.14.3). Mesa 22 "
-         "gets green and blue wrong here (llvmpipe 0, softpipe other values) except for "
-         "EMISSION, so its reference is drawn with glMaterial(GL_BACK, mode) per vertex.",
+         "gets green and blue wrong here except for EMISSION, so the reference is drawn in two "
+         "culled passes, back faces with glColorMaterial(FRONT_AND_BACK, mode).",
      .width = 400,
      .height = 80,
      .format = OSMESA_RGBA,
@@ -189,5 +202,22 @@ const scene material_scenes[] = {
      .draw = draw_colormaterial_back,
      .clear = SCENE_BG,
      .reference_draw = reference_colormaterial_back},
+    {.name = "colormaterial_back_direct",
+     .description = "colormaterial_back as Mesa draws it directly: glColorMaterial(GL_BACK, "
+                    "mode) for AMBIENT, DIFFUSE, SPECULAR, EMISSION, AMBIENT_AND_DIFFUSE "
+                    "(§2.14.3).",
+     .width = 400,
+     .height = 80,
+     .format = OSMESA_RGBA,
+     .depth_bits = 24,
+     .draw = draw_colormaterial_back,
+     .clear = SCENE_BG,
+     .deviation = "Mesa 22 lights back faces wrongly when their material comes from a vertex "
+                  "attribute (glColorMaterial on GL_BACK alone, or glMaterial(GL_BACK) inside "
+                  "glBegin/glEnd): green and blue are 0 on llvmpipe and wrong on softpipe, for "
+                  "every mode but EMISSION. By §2.14.3 the inside of each bowl must equal the "
+                  "inside drawn with glColorMaterial(GL_FRONT_AND_BACK, mode); utahgl follows "
+                  "the specification, and colormaterial_back checks it against such a "
+                  "reference."},
 };
 const int material_scene_count = sizeof material_scenes / sizeof material_scenes[0];

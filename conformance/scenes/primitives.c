@@ -25,23 +25,30 @@ static void pal(int i) {
                                    {140, 250, 90}, {250, 250, 250}, {120, 60, 20},  {20, 120, 90}};
   const GLubyte *p = c[((i % 12) + 12) % 12];
   switch (i % 4) {
-    case 0:
-      glColor3ubv(p);
-      break;
-    case 1:
-      glColor4f(p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, 1.0f);
-      break;
-    case 2:
-      glColor3d(p[0] / 255.0, p[1] / 255.0, p[2] / 255.0);
-      break;
-    default:
-      glColor4ub(p[0], p[1], p[2], 255);
-      break;
+    case 0: glColor3ubv(p); break;
+    case 1: glColor4f(p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, 1.0f); break;
+    case 2: glColor3d(p[0] / 255.0, p[1] / 255.0, p[2] / 255.0); break;
+    default: glColor4ub(p[0], p[1], p[2], 255); break;
   }
 }
 
 static void draw_prim_points(void) {
   pixel_space_flat();
+  /* Integer variants, moved off the pixel corners by the modelview. */
+  glPushMatrix();
+  glTranslatef(0.3f, 0.6f, 0.0f);
+  glBegin(GL_POINTS);
+  for (int i = 0; i < 20; ++i) {
+    pal(i);
+    switch (i % 4) {
+      case 0: glVertex2i(4 + 6 * i, 124); break;
+      case 1: glVertex2s((GLshort)(4 + 6 * i), 124); break;
+      case 2: glVertex3i(4 + 6 * i, 124, 0); break;
+      default: glVertex3s((GLshort)(4 + 6 * i), 124, 0); break;
+    }
+  }
+  glEnd();
+  glPopMatrix();
   glBegin(GL_POINTS);
   int k = 0;
   for (int j = 0; j < 20; ++j) {
@@ -50,15 +57,9 @@ static void draw_prim_points(void) {
       float x = 4.3f + 6.0f * (float)i + 0.1f * (float)(j % 5);
       float y = 5.6f + 6.0f * (float)j;
       switch (k % 3) {
-        case 0:
-          glVertex2f(x, y);
-          break;
-        case 1:
-          glVertex3f(x, y, 0.25f);
-          break;
-        default:
-          glVertex4f(2.0f * x, 2.0f * y, 0.0f, 2.0f);
-          break;
+        case 0: glVertex2f(x, y); break;
+        case 1: glVertex3f(x, y, 0.25f); break;
+        default: glVertex4f(2.0f * x, 2.0f * y, 0.0f, 2.0f); break;
       }
     }
   }
@@ -292,27 +293,33 @@ static void draw_prim_rect(void) {
   static const GLshort s1[2] = {88, 66}, s2[2] = {124, 90};
   pal(7);
   glRectsv(s1, s2);
-  /* With back faces culled, the reversed rectangle (clockwise) disappears. */
+  /* With back faces culled, a rectangle with only x reversed (clockwise) disappears; one
+   * with x and y reversed is counter-clockwise again and stays. */
   glEnable(GL_CULL_FACE);
   pal(8);
-  glRectf(4.4f, 96.3f, 60.6f, 124.2f);
+  glRectf(4.4f, 96.3f, 40.6f, 124.2f);
   pal(9);
-  glRectf(123.3f, 124.6f, 66.2f, 96.1f);
+  glRectf(82.3f, 96.1f, 44.2f, 124.6f);
+  pal(11);
+  glRectf(123.6f, 124.3f, 86.4f, 96.2f);
   glDisable(GL_CULL_FACE);
   /* Under a rotation glRect is an ordinary polygon. */
-  glTranslatef(96.0f, 110.0f, 0.0f);
+  glTranslatef(105.0f, 110.0f, 0.0f);
   glRotatef(30.0f, 0.0f, 0.0f, 1.0f);
   pal(10);
   glRectf(-6.2f, -4.3f, 6.1f, 4.4f);
 }
 
-#define PRIM(nm, fn, desc) \
-  {.name = nm, .description = desc, .width = 128, .height = 128, .format = OSMESA_RGBA, \
-   .depth_bits = 0, .draw = fn, .clear = SCENE_BG}
+#define PRIM(nm, fn, desc)                                                               \
+  {                                                                                      \
+    .name = nm, .description = desc, .width = 128, .height = 128, .format = OSMESA_RGBA, \
+    .depth_bits = 0, .draw = fn, .clear = SCENE_BG                                       \
+  }
 
 const scene primitives_scenes[] = {
     PRIM("prim_points", draw_prim_points,
-         "GL_POINTS of size 1 (glVertex2f, 3f, 4f): the pixel whose square holds the point "
+         "GL_POINTS of size 1 (glVertex2f, 3f, 4f, 2i, 2s, 3i, 3s): the pixel whose square holds "
+         "the point "
          "(§3.3), its own vertex colour (§2.14.7)."),
     PRIM("prim_lines", draw_prim_lines,
          "GL_LINES in all directions, diamond-exit rule (§3.4.1); flat colour from vertex 2i "

@@ -10,7 +10,7 @@ static void faces_panel(void) {
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-  sc_light4(GL_LIGHT0, GL_POSITION, 0.2f, 1.0f, 0.8f, 0.0f);
+  sc_light4(GL_LIGHT0, GL_POSITION, 0.2f, 0.6f, 1.0f, 0.0f);
   glEnable(GL_LIGHT1); /* from below, for the outside */
   sc_light4(GL_LIGHT1, GL_DIFFUSE, 0.7f, 0.7f, 0.7f, 1.0f);
   sc_light4(GL_LIGHT1, GL_POSITION, -0.3f, -1.0f, 0.7f, 0.0f);
@@ -101,7 +101,7 @@ static void draw_color_mask(void) {
 
 /* Flat colours cycling over the triangles of a mesh. */
 static void tri_colour(int k) {
-  static const GLubyte c[7][3] = {{230, 50, 50},  {50, 200, 70}, {70, 90, 240}, {240, 210, 60},
+  static const GLubyte c[7][3] = {{230, 50, 50},  {50, 200, 70},  {70, 90, 240},  {240, 210, 60},
                                   {210, 70, 210}, {60, 210, 210}, {250, 250, 250}};
   glColor3ubv(c[k % 7]);
 }
@@ -134,7 +134,7 @@ static void draw_fill_rule(void) {
   }
   glEnd();
   /* Upper right: a fan around a pixel centre with vertices on integer coordinates. */
-  static const int fan[9][2] = {{24, 0}, {24, 16}, {8, 24}, {0, 24}, {-16, 16},
+  static const int fan[9][2] = {{24, 0},   {24, 16},  {8, 24},   {0, 24}, {-16, 16},
                                 {-24, -8}, {-8, -24}, {16, -24}, {24, 0}};
   glBegin(GL_TRIANGLES);
   for (int i = 0; i < 8; ++i) {
@@ -160,9 +160,11 @@ static void draw_fill_rule(void) {
   glEnd();
 }
 
-#define RAST(nm, w, h, fn, desc) \
-  {.name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
-   .depth_bits = 24, .draw = fn, .clear = SCENE_BG}
+#define RAST(nm, w, h, fn, desc)                                                     \
+  {                                                                                  \
+    .name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
+    .depth_bits = 24, .draw = fn, .clear = SCENE_BG                                  \
+  }
 
 const scene raster_scenes[] = {
     RAST("cull_face", 320, 80, draw_cull_face,

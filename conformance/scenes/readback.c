@@ -32,7 +32,7 @@ static void draw_readback_frame(void) {
   glPopMatrix();
   sc_mat4(GL_FRONT, GL_SPECULAR, 0.6f, 0.6f, 0.6f, 1.0f);
   glMaterialf(GL_FRONT, GL_SHININESS, 20.0f);
-  glColor4f(0.8f, 0.55f, 0.3f, 0.7f);
+  glColor4f(0.55f, 0.3f, 0.15f, 0.7f);
   glTranslatef(0.1f, 0.25f, 0.0f);
   glRotatef(-60.0f, 1.0f, 0.0f, 0.0f);
   glRotatef(15.0f, 0.0f, 1.0f, 0.0f);
@@ -79,7 +79,9 @@ static void read_colour(GLenum format, int ncomp, unsigned char *rgba, int w, in
   free(fl);
 }
 
-static void readback_rgba(unsigned char *rgba, int w, int h) { read_colour(GL_RGBA, 4, rgba, w, h); }
+static void readback_rgba(unsigned char *rgba, int w, int h) {
+  read_colour(GL_RGBA, 4, rgba, w, h);
+}
 static void readback_rgb(unsigned char *rgba, int w, int h) { read_colour(GL_RGB, 3, rgba, w, h); }
 static void readback_luminance(unsigned char *rgba, int w, int h) {
   read_colour(GL_LUMINANCE, 1, rgba, w, h);
@@ -191,10 +193,17 @@ static void readback_row_skip(unsigned char *rgba, int w, int h) {
   free(fl);
 }
 
-#define RB(nm, w, h, fn, r, g, b, a, desc)                                             \
-  {.name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA,    \
-   .depth_bits = 24, .draw = draw_readback_frame, .readback = fn, .clear = SCENE_BG, \
-   .readback_bg = {r, g, b, a}}
+#define RB(nm, w, h, fn, r, g, b, a, desc)                                            \
+  {                                                                                   \
+    .name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA,  \
+    .depth_bits = 24, .draw = draw_readback_frame, .readback = fn, .clear = SCENE_BG, \
+    .readback_bg = {                                                                  \
+      r,                                                                              \
+      g,                                                                              \
+      b,                                                                              \
+      a                                                                               \
+    }                                                                                 \
+  }
 
 const scene readback_scenes[] = {
     RB("readback_rgba", 128, 96, readback_rgba, 51, 51, 102, 255,

@@ -9,11 +9,11 @@ typedef struct table {
 } table;
 
 static const table k_tables[] = {
-    {lighting_scenes, &lighting_scene_count},     {material_scenes, &material_scene_count},
-    {shading_scenes, &shading_scene_count},       {primitives_scenes, &primitives_scene_count},
-    {transform_scenes, &transform_scene_count},   {clipping_scenes, &clipping_scene_count},
-    {depth_scenes, &depth_scene_count},           {raster_scenes, &raster_scene_count},
-    {readback_scenes, &readback_scene_count},     {formats_scenes, &formats_scene_count},
+    {lighting_scenes, &lighting_scene_count},   {material_scenes, &material_scene_count},
+    {shading_scenes, &shading_scene_count},     {primitives_scenes, &primitives_scene_count},
+    {transform_scenes, &transform_scene_count}, {clipping_scenes, &clipping_scene_count},
+    {depth_scenes, &depth_scene_count},         {raster_scenes, &raster_scene_count},
+    {readback_scenes, &readback_scene_count},   {formats_scenes, &formats_scene_count},
 };
 
 int scene_count(void) {

@@ -31,8 +31,8 @@ typedef struct scene {
   void (*draw)(void);      /* renders the whole frame with GL calls, from a fresh context */
   /* Optional: scenes that test glReadPixels produce their output image themselves. */
   void (*readback)(unsigned char *rgba, int w, int h); /* NULL = the driver uses the buffer */
-  const char *deviation; /* NULL, or why utahgl follows the spec where Mesa does not */
-  float clear[4];        /* the clear colour; the driver sets it before draw() */
+  const char *deviation;        /* NULL, or why utahgl follows the spec where Mesa does not */
+  float clear[4];               /* the clear colour; the driver sets it before draw() */
   unsigned char readback_bg[4]; /* background of the readback() image (readback scenes only) */
   int y_down;     /* 1: driver calls OSMesaPixelStore(OSMESA_Y_UP, 0); buffer is top row first */
   int row_length; /* > width: driver calls OSMesaPixelStore(OSMESA_ROW_LENGTH, row_length) */
@@ -43,11 +43,12 @@ typedef struct scene {
 } scene;
 
 /* The default background: a dark blue no lit surface in the suite produces exactly. */
-#define SCENE_BG {0.2f, 0.2f, 0.4f, 1.0f}
+#define SCENE_BG \
+  { 0.2f, 0.2f, 0.4f, 1.0f }
 
 /* Each topic file defines a table and its length. */
-#define SCENE_TABLE(topic)                 \
-  extern const scene topic##_scenes[];     \
+#define SCENE_TABLE(topic)             \
+  extern const scene topic##_scenes[]; \
   extern const int topic##_scene_count;
 SCENE_TABLE(lighting)
 SCENE_TABLE(material)

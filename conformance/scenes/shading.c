@@ -20,15 +20,9 @@ static void draw_shade_smooth(void) {
   for (int i = 0; i <= 12; ++i) {
     double a = 0.07 + i * 3.14159265358979 / 6.0;
     switch (i % 3) {
-      case 0:
-        glColor4ub(230, 20, 40, 255);
-        break;
-      case 1:
-        glColor3f(0.1f, 0.85f, 0.2f);
-        break;
-      default:
-        glColor3d(0.15, 0.25, 0.95);
-        break;
+      case 0: glColor4ub(230, 20, 40, 255); break;
+      case 1: glColor3f(0.1f, 0.85f, 0.2f); break;
+      default: glColor3d(0.15, 0.25, 0.95); break;
     }
     glVertex2d(cos(a) * (i % 2 ? 1.0 : 0.8), sin(a) * (i % 2 ? 1.0 : 0.8));
   }
@@ -91,6 +85,8 @@ static void normal_panels(float sx, float sy, float sz, float normal_len) {
   glEnable(GL_LIGHT0);
   sc_light4(GL_LIGHT0, GL_POSITION, -0.5f, 0.7f, 1.0f, 0.0f);
   sc_material_default(16.0f);
+  sc_mat4(GL_FRONT_AND_BACK, GL_DIFFUSE, 0.5f, 0.5f, 0.45f, 1.0f);
+  sc_mat4(GL_FRONT_AND_BACK, GL_SPECULAR, 0.3f, 0.3f, 0.3f, 1.0f);
   for (int i = 0; i < 3; ++i) {
     sc_panel(i, 3, 1);
     if (modes[i]) glEnable(modes[i]);
@@ -121,9 +117,11 @@ static void draw_normalize_nonuniform(void) { normal_panels(1.25f, 0.55f, 0.8f, 
 static void draw_rescale_uniform(void) { normal_panels(0.7f, 0.7f, 0.7f, 1.0f); }
 static void draw_normalize_nonunit(void) { normal_panels(1.0f, 1.0f, 1.0f, 0.6f); }
 
-#define SHADE(nm, w, h, fn, desc) \
-  {.name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
-   .depth_bits = 24, .draw = fn, .clear = SCENE_BG}
+#define SHADE(nm, w, h, fn, desc)                                                    \
+  {                                                                                  \
+    .name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
+    .depth_bits = 24, .draw = fn, .clear = SCENE_BG                                  \
+  }
 
 const scene shading_scenes[] = {
     SHADE("shade_smooth", 256, 128, draw_shade_smooth,

@@ -7,19 +7,10 @@
 
 #define PI 3.14159265358979323846
 
-static GLenum g_track_face = GL_FRONT_AND_BACK, g_track_mode = GL_AMBIENT_AND_DIFFUSE;
-
-void shape_material_tracking(GLenum face, GLenum mode) {
-  g_track_face = face;
-  g_track_mode = mode;
-}
-
 static void emit(const float p[3], const float n[3], int flags) {
   if (flags & SHAPE_COLOR) {
-    float c[4] = {0.5f + 0.45f * n[0], 0.5f + 0.45f * n[1], 0.55f + 0.4f * n[2], 1.0f};
-    if (flags & SHAPE_MATERIAL) {
-      glMaterialfv(g_track_face, g_track_mode, c);
-    } else if (flags & SHAPE_DOUBLE) {
+    float c[3] = {0.5f + 0.45f * n[0], 0.5f + 0.45f * n[1], 0.55f + 0.4f * n[2]};
+    if (flags & SHAPE_DOUBLE) {
       glColor3d(c[0], c[1], c[2]);
     } else {
       glColor3fv(c);

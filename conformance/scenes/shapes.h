@@ -9,13 +9,8 @@ enum {
   SHAPE_COLOR = 1,    /* glColor before each vertex, a smooth function of the normal */
   SHAPE_DOUBLE = 2,   /* glNormal3d / glVertex3d / glColor3d instead of the fv variants */
   SHAPE_VERTEX4 = 4,  /* glVertex4f with w = 2 (the same point, homogeneous) */
-  SHAPE_NO_NORMAL = 8, /* no glNormal (unlit geometry) */
-  SHAPE_MATERIAL = 16  /* with SHAPE_COLOR: glMaterialfv(face, mode, colour) instead of glColor,
-                          face and mode from shape_material_tracking() */
+  SHAPE_NO_NORMAL = 8 /* no glNormal (unlit geometry) */
 };
-
-/* The face and material parameter SHAPE_MATERIAL sets per vertex. */
-void shape_material_tracking(GLenum face, GLenum mode);
 
 /* Parametric surface P(u, v), u and v in [0, 1], tessellated as nv triangle strips of nu
  * quads each. Front faces (counter-clockwise) face along dP/du x dP/dv. */

@@ -63,7 +63,7 @@ static void draw_xform_ortho(void) {
 static void draw_xform_rotate_translate_scale(void) {
   lit_begin();
   glEnable(GL_NORMALIZE);
-  sc_camera(6.0);
+  sc_camera(4.6);
   eye_light();
   glRotatef(-20.0f, 1.0f, 0.0f, 0.0f);
   /* A three-joint arm: each segment an ellipsoid, scaled, rotated and translated. */
@@ -105,8 +105,8 @@ static void transposed(const double *m, double *t) {
 static void draw_matrices(int use_transpose) {
   /* A perspective projection (as glFrustum(-0.5, 0.5, -0.5, 0.5, 1, 10)), column-major. */
   const float n = 1.0f, f = 10.0f;
-  const float proj[16] = {2 * n, 0, 0, 0, 0, 2 * n, 0, 0, 0, 0, -(f + n) / (f - n), -1,
-                          0,     0, -2 * f * n / (f - n), 0};
+  const float proj[16] = {
+      2 * n, 0, 0, 0, 0, 2 * n, 0, 0, 0, 0, -(f + n) / (f - n), -1, 0, 0, -2 * f * n / (f - n), 0};
   /* A view: rotation by 30 degrees about y then translation (0.2, -0.1, -4). */
   const double c = cos(30.0 * 3.14159265358979 / 180.0), s = sin(30.0 * 3.14159265358979 / 180.0);
   const double view[16] = {c, 0, -s, 0, 0, 1, 0, 0, s, 0, c, 0, 0.2, -0.1, -4.0, 1};
@@ -198,16 +198,16 @@ static void draw_xform_push_pop(void) {
   glMatrixMode(GL_PROJECTION);
   glPopMatrix();
   glMatrixMode(GL_MODELVIEW);
-  /* Back under the perspective projection: must land where the tree's root is. */
+  /* Back under the perspective projection: must land just above the tree's root. */
   glColor3f(1.0f, 0.3f, 0.3f);
-  glRectf(-0.3f, -0.55f, 0.3f, -0.35f);
+  glRectf(-0.3f, 0.35f, 0.3f, 0.5f);
 }
 
 /* --- xform_viewport ----------------------------------------------------------------------- */
 static void draw_xform_viewport(void) {
   /* x, y, width, height; the last two lie partly outside the 128 x 128 buffer. */
-  static const int vp[4][4] = {{3, 67, 58, 58}, {66, 70, 60, 40}, {-30, -20, 90, 80},
-                               {80, 5, 80, 70}};
+  static const int vp[4][4] = {
+      {3, 67, 58, 58}, {66, 70, 60, 40}, {-30, -20, 90, 80}, {80, 5, 80, 70}};
   lit_begin();
   for (int i = 0; i < 4; ++i) {
     glViewport(vp[i][0], vp[i][1], vp[i][2], vp[i][3]);
@@ -246,9 +246,11 @@ static void draw_xform_homogeneous(void) {
   glEnd();
 }
 
-#define XF(nm, w, h, fn, desc) \
-  {.name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
-   .depth_bits = 24, .draw = fn, .clear = SCENE_BG}
+#define XF(nm, w, h, fn, desc)                                                       \
+  {                                                                                  \
+    .name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
+    .depth_bits = 24, .draw = fn, .clear = SCENE_BG                                  \
+  }
 
 const scene transform_scenes[] = {
     XF("xform_frustum", 192, 128, draw_xform_frustum,

@@ -139,14 +139,26 @@ bool set_material(Context& ctx, Material& m, GLenum pname, const T* v) {
   }
 }
 
+// §2.6.3: Material is allowed between Begin and End and applies from the next
+// vertex on; the batch keeps the materials at Begin and each change.
+void note_change(VertexBatch& batch, const Materials& before) {
+  if (batch.material_changes.empty()) batch.begin_materials = before;
+}
+
+void record_change(VertexBatch& batch, const Materials& after) {
+  const auto next = static_cast<uint32_t>(batch.size());
+  if (!batch.material_changes.empty() && batch.material_changes.back().first_vertex == next)
+    batch.material_changes.back().materials = after;
+  else
+    batch.material_changes.push_back({next, after});
+}
+
 template <typename T>
 void material(GLenum face, GLenum pname, const T* v) {
   UTAHGL_CONTEXT(ctx);
-  // §2.6.3 allows Material between Begin and End; changing the material for
-  // part of a primitive is not implemented yet (README support matrix).
-  if (reject(*ctx, ctx->begin_end.inside, GL_INVALID_OPERATION)) return;
   if (reject(*ctx, !valid_face(face), GL_INVALID_ENUM)) return;
   if (reject(*ctx, !v, GL_INVALID_VALUE)) return;
+  if (ctx->begin_end.inside) note_change(ctx->begin_end.batch, ctx->lighting.material);
   for (Face f : {kFront, kBack}) {
     if (!color_material_tracks_face(face, f)) continue;
     Material& m = ctx->lighting.material[f];
@@ -155,6 +167,7 @@ void material(GLenum face, GLenum pname, const T* v) {
     keep_tracked(ctx->lighting, f, m, scratch);
     m = scratch;
   }
+  if (ctx->begin_end.inside) record_change(ctx->begin_end.batch, ctx->lighting.material);
   ctx->dirty |= kDirtyLighting;
 }
 

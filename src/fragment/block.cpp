@@ -1,156 +1,130 @@
 // The fragment paths: one function per (depth function, depth writemask,
-// colour format) that shades an 8x8 block row by row. Lanes are computed
-// eight at a time in loops the compiler vectorises; coverage, the depth test
-// and the writemasks become lane masks, so a pixel costs no branch.
+// colour format) that shades an 8x8 block four pixels at a time. Coverage,
+// the depth test and the writemasks become lane masks, so a pixel costs no
+// branch and no call.
 #include <array>
-#include <cmath>
-#include <cstring>
 #include <utility>
 
 #include "fragment/fragment.h"
+#include "fragment/lanes.h"
 #include "framebuffer/pixel_format.h"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace utahgl::fragment {
 namespace {
 
-constexpr int kLanes = kBlockSize;
 constexpr int kNoColor = kColorFormatCount;  // colour index of the paths that write no colour
 constexpr GLenum kNoDepthTest = 0;
 
-using LaneMask = std::array<uint32_t, kLanes>;  // all ones where a lane is live
-
-// An attribute plane relative to the block: value at lane i of row j is
-// a + dx i + dy j. Float keeps the lanes wide; the base is exact from double.
+// An attribute over the block: lanes hold columns 0-3 and 4-7 of row 0; a row
+// adds dy. Float keeps four lanes per register; the base comes exact from double.
 struct BlockPlane {
-  float a, dx, dy;
-};
+  F32x4 row0[2];
+  float dy;
 
-BlockPlane block_plane(const Plane& p, int x, int y) {
-  return {static_cast<float>(p.at(x + 0.5, y + 0.5)), static_cast<float>(p.dadx),
-          static_cast<float>(p.dady)};
-}
-
-struct BlockPlanes {
-  BlockPlane z, inv_w;
-  std::array<BlockPlane, 4> color;
-};
-
-void evaluate(const BlockPlane& p, int row, float (&out)[kLanes]) {
-  const float base = p.a + p.dy * static_cast<float>(row);
-  for (int i = 0; i < kLanes; ++i) out[i] = base + p.dx * static_cast<float>(i);
-}
-
-float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
-
-// Round to nearest, ties to even, as llvmpipe's depth conversion (cvtps2dq).
-void round_lanes(const float (&in)[kLanes], uint32_t (&out)[kLanes]) {
-#if defined(__SSE2__)
-  for (int i = 0; i < kLanes; i += 4) {
-    const __m128i r = _mm_cvtps_epi32(_mm_loadu_ps(in + i));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), r);
+  BlockPlane(const Plane& p, int x, int y) : dy(static_cast<float>(p.dady)) {
+    const float a = static_cast<float>(p.at(x + 0.5, y + 0.5));
+    const float dx = static_cast<float>(p.dadx);
+    for (int h = 0; h < 2; ++h) {
+      row0[h] = a + dx * (F32x4{0.0f, 1.0f, 2.0f, 3.0f} + static_cast<float>(kLanes * h));
+    }
   }
-#else
-  for (int i = 0; i < kLanes; ++i) out[i] = static_cast<uint32_t>(std::nearbyint(in[i]));
-#endif
+
+  [[gnu::always_inline]] F32x4 at(int row, int half) const {
+    return row0[half] + dy * static_cast<float>(row);
+  }
+};
+
+struct ColorPlanes {
+  BlockPlane inv_w;
+  std::array<BlockPlane, 4> color_over_w;
+
+  ColorPlanes(const Attributes& a, int x, int y)
+      : inv_w(a.inv_w, x, y),
+        color_over_w{BlockPlane(a.color_over_w[0], x, y), BlockPlane(a.color_over_w[1], x, y),
+                     BlockPlane(a.color_over_w[2], x, y), BlockPlane(a.color_over_w[3], x, y)} {}
+};
+
+// Four consecutive pixels of one row: where they are and which are covered.
+struct Span {
+  int row, half;  // within the block
+  int x, y;       // window coordinates of the first
+  uint32_t bits;  // coverage, one bit per lane
+  bool whole;     // all four lie inside the buffer, so memory is accessed at once
+};
+
+// Four 32-bit words (depth values or pixels); past the right edge of the
+// buffer only covered lanes are touched. Bytes, since pixels may be unaligned.
+[[gnu::always_inline]] inline U32x4 load_lanes(const void* p, const Span& s) {
+  if (s.whole) return load(p);
+  U32x4 v{};
+  for (int i = 0; i < kLanes; ++i) {
+    if ((s.bits >> i) & 1) std::memcpy(&v[i], static_cast<const uint8_t*>(p) + 4 * i, 4);
+  }
+  return v;
+}
+
+[[gnu::always_inline]] inline void store_lanes(void* p, const Span& s, U32x4 v) {
+  if (s.whole) return store(p, v);
+  for (int i = 0; i < kLanes; ++i) {
+    if ((s.bits >> i) & 1) std::memcpy(static_cast<uint8_t*>(p) + 4 * i, &v[i], 4);
+  }
 }
 
 // §4.1.6: the comparison the depth function names, incoming against stored.
 template <GLenum kFunc>
-constexpr bool depth_passes(uint32_t incoming, uint32_t stored) {
-  if constexpr (kFunc == GL_NEVER) return false;
-  if constexpr (kFunc == GL_LESS) return incoming < stored;
-  if constexpr (kFunc == GL_EQUAL) return incoming == stored;
-  if constexpr (kFunc == GL_LEQUAL) return incoming <= stored;
-  if constexpr (kFunc == GL_GREATER) return incoming > stored;
-  if constexpr (kFunc == GL_NOTEQUAL) return incoming != stored;
-  if constexpr (kFunc == GL_GEQUAL) return incoming >= stored;
-  return true;  // GL_ALWAYS
+[[gnu::always_inline]] inline U32x4 depth_passes(U32x4 incoming, U32x4 stored) {
+  if constexpr (kFunc == GL_NEVER) return U32x4{};
+  if constexpr (kFunc == GL_LESS) return mask_of(incoming < stored);
+  if constexpr (kFunc == GL_EQUAL) return mask_of(incoming == stored);
+  if constexpr (kFunc == GL_LEQUAL) return mask_of(incoming <= stored);
+  if constexpr (kFunc == GL_GREATER) return mask_of(incoming > stored);
+  if constexpr (kFunc == GL_NOTEQUAL) return mask_of(incoming != stored);
+  if constexpr (kFunc == GL_GEQUAL) return mask_of(incoming >= stored);
+  return ~U32x4{};  // GL_ALWAYS
 }
 
-// Loads lanes of a row; past the right edge of the buffer only live lanes are read.
-template <typename T>
-void load_row(const T* row, bool whole, uint32_t lanes, T (&out)[kLanes]) {
-  if (whole) {
-    std::memcpy(out, row, sizeof(out));
-    return;
-  }
-  for (int i = 0; i < kLanes; ++i) out[i] = (lanes >> i) & 1 ? row[i] : T{};
-}
-
-template <typename T>
-void store_row(T* row, bool whole, uint32_t lanes, const T (&in)[kLanes]) {
-  if (whole) {
-    std::memcpy(row, in, sizeof(in));
-    return;
-  }
-  for (int i = 0; i < kLanes; ++i) {
-    if ((lanes >> i) & 1) row[i] = in[i];
-  }
-}
-
-// §2.11.1 and §4.1.6: depth test, then the depth writemask; clears the lanes that fail.
+// §2.11.1 window z to the buffer's fixed point, then §4.1.6 the depth test
+// and the depth writemask; returns the lanes that pass.
 template <GLenum kFunc, bool kDepthWrite>
-void depth_row(const Target& t, const BlockPlane& z_plane, int row, int x, int y, bool whole,
-               uint32_t lanes, LaneMask& live) {
-  float z[kLanes];
-  evaluate(z_plane, row, z);
-  for (int i = 0; i < kLanes; ++i) z[i] = clamp01(z[i]) * t.depth_scale;
-  uint32_t incoming[kLanes];
-  round_lanes(z, incoming);
-  const int shift = t.depth_shift;
-  for (int i = 0; i < kLanes; ++i) {
-    incoming[i] = (incoming[i] << shift) | (incoming[i] >> (24 - shift));
-  }
-
-  uint32_t* depth = t.depth + static_cast<ptrdiff_t>(y) * t.width + x;
-  uint32_t stored[kLanes];
-  load_row(depth, whole, lanes, stored);
-  for (int i = 0; i < kLanes; ++i) {
-    live[i] &= 0u - static_cast<uint32_t>(depth_passes<kFunc>(incoming[i], stored[i]));
-  }
-  if constexpr (kDepthWrite) {
-    for (int i = 0; i < kLanes; ++i) stored[i] = (incoming[i] & live[i]) | (stored[i] & ~live[i]);
-    store_row(depth, whole, lanes, stored);
-  }
+[[gnu::always_inline]] inline U32x4 depth_test(const Target& t, const BlockPlane& z, const Span& s,
+                                               U32x4 live) {
+  U32x4 incoming = round_to_uint(clamp01(z.at(s.row, s.half)) * t.depth_scale);
+  incoming = (incoming << t.depth_shift) | (incoming >> (24 - t.depth_shift));
+  uint32_t* depth = t.depth + static_cast<ptrdiff_t>(s.y) * t.width + s.x;
+  const U32x4 stored = load_lanes(depth, s);
+  live &= depth_passes<kFunc>(incoming, stored);
+  if constexpr (kDepthWrite) store_lanes(depth, s, select(live, incoming, stored));
+  return live;
 }
 
-// §3.5.1 perspective-correct colour, converted to 8 bits and packed in the
-// buffer's byte order.
+// §3.5.1 perspective-correct colour, converted to 8 bits (ties to even, as
+// llvmpipe; adding 1.5 * 2^23 leaves the rounded value in the low mantissa
+// bits) and packed in the buffer's byte order.
 template <ColorFormat kFormat>
-void color_words(const BlockPlanes& p, int row, uint32_t (&words)[kLanes]) {
-  float w[kLanes];
-  evaluate(p.inv_w, row, w);
-  for (int i = 0; i < kLanes; ++i) w[i] = 1.0f / w[i];
-  uint32_t c[4][kLanes];
+[[gnu::always_inline]] inline U32x4 color_words(const ColorPlanes& p, const Span& s) {
+  const F32x4 w = 1.0f / p.inv_w.at(s.row, s.half);
+  U32x4 c[4];
   for (int k = 0; k < 4; ++k) {
-    float v[kLanes];
-    evaluate(p.color[k], row, v);
-    for (int i = 0; i < kLanes; ++i) c[k][i] = float_to_unorm8(v[i] * w[i]);
+    const F32x4 v = clamp01(p.color_over_w[k].at(s.row, s.half) * w) * 255.0f + 12582912.0f;
+    c[k] = reinterpret_cast<U32x4>(v) & 0xffu;
   }
-  for (int i = 0; i < kLanes; ++i) words[i] = pack_rgba8<kFormat>(c[0][i], c[1][i], c[2][i], c[3][i]);
+  constexpr FormatLayout l = layout(kFormat);
+  U32x4 word = (c[0] << 8 * l.offset[0]) | (c[1] << 8 * l.offset[1]) | (c[2] << 8 * l.offset[2]);
+  if constexpr (l.offset[3] >= 0) word |= c[3] << 8 * l.offset[3];
+  return word;
 }
 
 // §4.2.2: the colour writemask and the surviving lanes select, per byte, the
 // new value or the old one.
 template <ColorFormat kFormat>
-void color_row(const Target& t, const BlockPlanes& p, int row, int x, int y, bool whole,
-               uint32_t lanes, const LaneMask& live) {
-  uint32_t words[kLanes];
-  color_words<kFormat>(p, row, words);
+[[gnu::always_inline]] inline void write_color(const Target& t, const ColorPlanes& p, const Span& s,
+                                               U32x4 live) {
+  const U32x4 words = color_words<kFormat>(p, s);
   constexpr int kBytes = layout(kFormat).bytes;
-  uint8_t* dst = t.color + static_cast<ptrdiff_t>(y) * t.color_stride + x * kBytes;
+  uint8_t* dst = t.color + static_cast<ptrdiff_t>(s.y) * t.color_stride + s.x * kBytes;
   if constexpr (kBytes == 4) {
-    uint32_t old[kLanes];
-    load_row(reinterpret_cast<const uint32_t*>(dst), whole, lanes, old);
-    for (int i = 0; i < kLanes; ++i) {
-      const uint32_t m = live[i] & t.color_mask;
-      old[i] = (words[i] & m) | (old[i] & ~m);
-    }
-    store_row(reinterpret_cast<uint32_t*>(dst), whole, lanes, old);
+    const U32x4 m = live & t.color_mask;
+    store_lanes(dst, s, select(m, words, load_lanes(dst, s)));
   } else {
     for (int i = 0; i < kLanes; ++i) {
       if (live[i] == 0) continue;
@@ -161,28 +135,45 @@ void color_row(const Target& t, const BlockPlanes& p, int row, int x, int y, boo
   }
 }
 
-bool any(const LaneMask& live) {
-  uint32_t acc = 0;
-  for (uint32_t l : live) acc |= l;
-  return acc != 0;
+// Span of the block at (x, y) for lanes `bits` of row `row`, half `half`.
+[[gnu::always_inline]] inline Span span(const Target& t, int x, int y, int row, int half,
+                                        uint32_t bits) {
+  const int sx = x + half * kLanes;
+  return {row, half, sx, y + row, bits, sx + kLanes <= t.width};
 }
 
+[[gnu::always_inline]] inline uint32_t span_bits(uint64_t mask, int row, int half) {
+  return static_cast<uint32_t>(mask >> (row * kBlockSize + half * kLanes)) & 0xfu;
+}
+
+// Depth first, over the whole block, then colour for the pixels that passed:
+// a block hidden behind the depth buffer never sets up its colour.
 template <GLenum kFunc, bool kDepthWrite, int kColor>
-void shade_block(const Target& t, const Attributes& a, int x, int y, uint64_t mask) {
-  BlockPlanes p{block_plane(a.z, x, y), block_plane(a.inv_w, x, y), {}};
-  for (int k = 0; k < 4; ++k) p.color[k] = block_plane(a.color_over_w[k], x, y);
-  const bool whole = x + kLanes <= t.width;
-  for (int row = 0; row < kBlockSize; ++row, mask >>= kLanes) {
-    const uint32_t lanes = static_cast<uint32_t>(mask & 0xff);
-    if (lanes == 0) continue;
-    LaneMask live;
-    for (int i = 0; i < kLanes; ++i) live[i] = 0u - ((lanes >> i) & 1);
-    if constexpr (kFunc != kNoDepthTest) {
-      depth_row<kFunc, kDepthWrite>(t, p.z, row, x, y + row, whole, lanes, live);
+void shade_block(const Target& target, const Attributes& a, int x, int y, uint64_t mask) {
+  const Target t = target;  // a copy, which stores into the buffers cannot alias
+  if constexpr (kFunc != kNoDepthTest) {
+    const BlockPlane z(a.z, x, y);
+    uint64_t passed = 0;
+    for (int row = 0; row < kBlockSize; ++row) {
+      for (int half = 0; half < 2; ++half) {
+        const uint32_t bits = span_bits(mask, row, half);
+        if (bits == 0) continue;
+        const U32x4 live =
+            depth_test<kFunc, kDepthWrite>(t, z, span(t, x, y, row, half, bits), lane_mask(bits));
+        passed |= uint64_t{bits_of(live)} << (row * kBlockSize + half * kLanes);
+      }
     }
-    if constexpr (kColor != kNoColor) {
-      if (any(live)) {
-        color_row<static_cast<ColorFormat>(kColor)>(t, p, row, x, y + row, whole, lanes, live);
+    mask = passed;
+  }
+  if constexpr (kColor != kNoColor) {
+    if (mask == 0) return;
+    const ColorPlanes color(a, x, y);
+    for (int row = 0; row < kBlockSize; ++row) {
+      for (int half = 0; half < 2; ++half) {
+        const uint32_t bits = span_bits(mask, row, half);
+        if (bits == 0) continue;
+        write_color<static_cast<ColorFormat>(kColor)>(t, color, span(t, x, y, row, half, bits),
+                                                      lane_mask(bits));
       }
     }
   }
@@ -203,7 +194,7 @@ constexpr BlockFn path_at() {
   constexpr int mode = I / (2 * kColorVariants);
   constexpr bool write = (I / kColorVariants) % 2 == 1;
   constexpr int color = I % kColorVariants;
-  return &shade_block<depth_mode_func(mode), write && mode != 0, color>;
+  return &shade_block < depth_mode_func(mode), write && mode != 0, color > ;
 }
 
 template <size_t... I>
@@ -211,7 +202,8 @@ constexpr std::array<BlockFn, kPathCount> make_paths(std::index_sequence<I...>) 
   return {path_at<I>()...};
 }
 
-constexpr std::array<BlockFn, kPathCount> kPaths = make_paths(std::make_index_sequence<kPathCount>{});
+constexpr std::array<BlockFn, kPathCount> kPaths =
+    make_paths(std::make_index_sequence<kPathCount>{});
 
 }  // namespace
 

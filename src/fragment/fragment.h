@@ -38,10 +38,10 @@ struct Attributes {
 
 // Where fragments land and the state-dependent constants of their path.
 struct Target {
-  int width = 0;  // pixels per row; a block row lying inside it is accessed whole
+  int width = 0;             // pixels per row; four pixels lying inside it are accessed at once
   uint8_t* color = nullptr;  // pixel (0, 0)
   ptrdiff_t color_stride = 0;
-  uint32_t color_mask = 0;  // bytes of a pixel word the colour writemask passes (§4.2.2)
+  uint32_t color_mask = 0;    // bytes of a pixel word the colour writemask passes (§4.2.2)
   uint32_t* depth = nullptr;  // pixel (0, 0); rows are width values apart
   float depth_scale = 0.0f;   // 2^min(bits, 24) - 1 (§2.11.1)
   int depth_shift = 0;        // bits - 24 for 32-bit buffers, whose low bits replicate

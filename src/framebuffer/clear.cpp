@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "framebuffer/framebuffer.h"
 #include "framebuffer/pixel_format.h"
@@ -9,6 +10,17 @@
 
 namespace utahgl {
 namespace {
+
+// One row of pixels of kBytes each takes value where mask lets it.
+template <int kBytes>
+void fill_row(uint8_t* p, int width, uint32_t value, uint32_t mask) {
+  constexpr uint32_t kAll = kBytes == 4 ? 0xffffffffu : 0xffffffu;
+  for (int x = 0; x < width; ++x, p += kBytes) {
+    uint32_t word = value;
+    if (mask != kAll) word = (value & mask) | (load_pixel(p, kBytes) & ~mask);
+    std::memcpy(p, &word, kBytes);
+  }
+}
 
 // §4.2.3: every pixel takes the clear colour where the writemask lets it.
 void clear_color(const Context& ctx, Framebuffer& fb) {
@@ -22,11 +34,16 @@ void clear_color(const Context& ctx, Framebuffer& fb) {
     if (l.offset[k] >= 0) value |= float_to_unorm8(c[k]) << (8 * l.offset[k]);
   }
   const uint32_t all = l.bytes == 4 ? 0xffffffffu : 0xffffffu;
+  const uint8_t* first = pixel_address(cb, 0, 0);
+  const size_t row_bytes = static_cast<size_t>(fb.width) * l.bytes;
   for (int y = 0; y < fb.height; ++y) {
-    uint8_t* p = pixel_address(cb, 0, y);
-    for (int x = 0; x < fb.width; ++x, p += l.bytes) {
-      const uint32_t old = mask == all ? 0 : load_pixel(p, l.bytes);
-      store_pixel(p, l.bytes, (value & mask) | (old & ~mask));
+    uint8_t* row = pixel_address(cb, 0, y);
+    if (y > 0 && mask == all) {
+      std::memcpy(row, first, row_bytes);  // every row is the same
+    } else if (l.bytes == 4) {
+      fill_row<4>(row, fb.width, value, mask);
+    } else {
+      fill_row<3>(row, fb.width, value, mask);
     }
   }
 }

@@ -2,6 +2,7 @@
 // shared by rasterization, clears and pixel reads.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -15,36 +16,22 @@ namespace utahgl {
 static_assert(std::endian::native == std::endian::little);
 
 struct FormatLayout {
-  int bytes;                    // bytes per pixel
-  std::array<int, 4> offset;    // byte of R, G, B, A within the pixel; -1 when absent
+  int bytes;                  // bytes per pixel
+  std::array<int, 4> offset;  // byte of R, G, B, A within the pixel; -1 when absent
 };
 
 constexpr FormatLayout layout(ColorFormat format) {
   switch (format) {
-    case ColorFormat::kRGBA8:
-      return {4, {0, 1, 2, 3}};
-    case ColorFormat::kBGRA8:
-      return {4, {2, 1, 0, 3}};
-    case ColorFormat::kARGB8:
-      return {4, {1, 2, 3, 0}};
-    case ColorFormat::kRGB8:
-      return {3, {0, 1, 2, -1}};
-    case ColorFormat::kBGR8:
-      return {3, {2, 1, 0, -1}};
+    case ColorFormat::kRGBA8: return {4, {0, 1, 2, 3}};
+    case ColorFormat::kBGRA8: return {4, {2, 1, 0, 3}};
+    case ColorFormat::kARGB8: return {4, {1, 2, 3, 0}};
+    case ColorFormat::kRGB8: return {3, {0, 1, 2, -1}};
+    case ColorFormat::kBGR8: return {3, {2, 1, 0, -1}};
   }
   return {4, {0, 1, 2, 3}};
 }
 
 inline constexpr int kColorFormatCount = 5;
-
-// The pixel word holding channel values r, g, b, a (absent channels dropped).
-template <ColorFormat kFormat>
-constexpr uint32_t pack_rgba8(uint32_t r, uint32_t g, uint32_t b, uint32_t a) {
-  constexpr FormatLayout l = layout(kFormat);
-  uint32_t word = (r << (8 * l.offset[0])) | (g << (8 * l.offset[1])) | (b << (8 * l.offset[2]));
-  if constexpr (l.offset[3] >= 0) word |= a << (8 * l.offset[3]);
-  return word;
-}
 
 // Bytes of a pixel word that the channel mask (R, G, B, A) lets through.
 constexpr uint32_t channel_byte_mask(ColorFormat format, const std::array<bool, 4>& channels) {
@@ -60,7 +47,7 @@ constexpr uint32_t channel_byte_mask(ColorFormat format, const std::array<bool, 
 // even as llvmpipe's conversion does; adding 1.5 * 2^23 leaves the rounded
 // integer in the low mantissa bits.
 inline uint32_t float_to_unorm8(float c) {
-  const float clamped = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
+  const float clamped = std::min(1.0f, std::max(0.0f, c));  // NaN becomes 0
   return std::bit_cast<uint32_t>(clamped * 255.0f + 12582912.0f) & 0xffu;
 }
 

@@ -17,15 +17,11 @@ namespace utahgl {
 constexpr int format_components(GLenum format) {
   switch (format) {
     case GL_RGBA:
-    case GL_BGRA:
-      return 4;
+    case GL_BGRA: return 4;
     case GL_RGB:
-    case GL_BGR:
-      return 3;
-    case GL_LUMINANCE_ALPHA:
-      return 2;
-    default:
-      return 1;
+    case GL_BGR: return 3;
+    case GL_LUMINANCE_ALPHA: return 2;
+    default: return 1;
   }
 }
 
@@ -33,14 +29,11 @@ constexpr int format_components(GLenum format) {
 constexpr int type_size(GLenum type) {
   switch (type) {
     case GL_UNSIGNED_SHORT:
-    case GL_SHORT:
-      return 2;
+    case GL_SHORT: return 2;
     case GL_UNSIGNED_INT:
     case GL_INT:
-    case GL_FLOAT:
-      return 4;
-    default:
-      return 1;
+    case GL_FLOAT: return 4;
+    default: return 1;
   }
 }
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
 #include "framebuffer/framebuffer.h"
@@ -28,24 +29,15 @@ struct Selection {
 
 Selection select(GLenum format) {
   switch (format) {
-    case GL_RGBA:
-      return {4, {0, 1, 2, 3}, false};
-    case GL_BGRA:
-      return {4, {2, 1, 0, 3}, false};
-    case GL_RGB:
-      return {3, {0, 1, 2, 0}, false};
-    case GL_BGR:
-      return {3, {2, 1, 0, 0}, false};
-    case GL_RED:
-      return {1, {0, 0, 0, 0}, false};
-    case GL_GREEN:
-      return {1, {1, 0, 0, 0}, false};
-    case GL_BLUE:
-      return {1, {2, 0, 0, 0}, false};
-    case GL_ALPHA:
-      return {1, {3, 0, 0, 0}, false};
-    case GL_LUMINANCE:
-      return {1, {kLuminance, 0, 0, 0}, true};
+    case GL_RGBA: return {4, {0, 1, 2, 3}, false};
+    case GL_BGRA: return {4, {2, 1, 0, 3}, false};
+    case GL_RGB: return {3, {0, 1, 2, 0}, false};
+    case GL_BGR: return {3, {2, 1, 0, 0}, false};
+    case GL_RED: return {1, {0, 0, 0, 0}, false};
+    case GL_GREEN: return {1, {1, 0, 0, 0}, false};
+    case GL_BLUE: return {1, {2, 0, 0, 0}, false};
+    case GL_ALPHA: return {1, {3, 0, 0, 0}, false};
+    case GL_LUMINANCE: return {1, {kLuminance, 0, 0, 0}, true};
     default:  // GL_LUMINANCE_ALPHA
       return {2, {kLuminance, 3, 0, 0}, true};
   }
@@ -64,15 +56,16 @@ T from_unorm8(uint32_t v) {
   }
 }
 
-// A float component c in [0, 1] as type T, rounded to nearest.
+// A float component c in [0, 1] as type T: scaled in float and rounded, as
+// Mesa does, except that 1.0 saturates where Mesa's 32-bit types overflow.
 template <typename T>
 T from_float(float c) {
   if constexpr (std::is_same_v<T, GLfloat>) {
     return c;
   } else {
-    constexpr double kMax = std::is_signed_v<T> ? static_cast<double>((1ull << (8 * sizeof(T) - 1)) - 1)
-                                                : static_cast<double>((1ull << (8 * sizeof(T))) - 1);
-    return static_cast<T>(std::llrint(static_cast<double>(c) * kMax));
+    constexpr double kMax = static_cast<double>(std::numeric_limits<T>::max());
+    const double scaled = std::nearbyint(static_cast<double>(c * static_cast<float>(kMax)));
+    return static_cast<T>(std::min(scaled, kMax));
   }
 }
 
@@ -122,19 +115,26 @@ void pack_color(const ColorSource& src, const Selection& sel, const Region& r) {
 }
 
 // A depth value of the given bits as type T, as Mesa packs it: unsigned int
-// and short by bit replication, float by division, the rest through float.
-template <typename T>
-T from_depth(uint32_t d, int bits) {
+// by bit replication, the rest through float d / (2^bits - 1).
+// d replicated from its bits to 32 (unorm rescaling).
+uint32_t replicate_to_32(uint32_t d, int bits) {
   uint32_t wide = 0;
   for (int shift = 32 - bits; shift > -bits; shift -= bits) {
     wide |= shift >= 0 ? d << shift : d >> -shift;
   }
+  return wide;
+}
+
+template <typename T>
+T from_depth(uint32_t d, int bits) {
+  if constexpr (std::is_same_v<T, GLuint>) return replicate_to_32(d, bits);
   const float f = static_cast<float>(d / static_cast<double>((1ull << bits) - 1));
-  if constexpr (std::is_same_v<T, GLuint>) return wide;
-  if constexpr (std::is_same_v<T, GLushort>) return static_cast<T>(wide >> 16);
   if constexpr (std::is_same_v<T, GLfloat>) return f;
+  if constexpr (std::is_same_v<T, GLushort>) return static_cast<T>(std::lrint(f * 65535.0f));
   if constexpr (std::is_same_v<T, GLubyte>) return static_cast<T>(static_cast<int>(f * 255.0f));
-  if constexpr (std::is_same_v<T, GLbyte>) return static_cast<T>((static_cast<int>(f * 255.0f) - 1) / 2);
+  if constexpr (std::is_same_v<T, GLbyte>) {
+    return static_cast<T>((static_cast<int>(f * 255.0f) - 1) / 2);
+  }
   if constexpr (std::is_same_v<T, GLshort>) {
     return static_cast<T>((static_cast<int>(f * 65535.0f) - 1) / 2);
   }
@@ -153,11 +153,11 @@ void pack_depth(const DepthBuffer& depth, int width, const Region& r) {
 
 // Reading the buffer's own byte order as unsigned bytes is a copy per row.
 bool copy_rows(const ColorBuffer& cb, GLenum format, GLenum type, const Region& r) {
-  const bool same = type == GL_UNSIGNED_BYTE &&
-                    ((format == GL_RGBA && cb.format == ColorFormat::kRGBA8) ||
-                     (format == GL_BGRA && cb.format == ColorFormat::kBGRA8) ||
-                     (format == GL_RGB && cb.format == ColorFormat::kRGB8) ||
-                     (format == GL_BGR && cb.format == ColorFormat::kBGR8));
+  const bool same =
+      type == GL_UNSIGNED_BYTE && ((format == GL_RGBA && cb.format == ColorFormat::kRGBA8) ||
+                                   (format == GL_BGRA && cb.format == ColorFormat::kBGRA8) ||
+                                   (format == GL_RGB && cb.format == ColorFormat::kRGB8) ||
+                                   (format == GL_BGR && cb.format == ColorFormat::kBGR8));
   if (!same) return false;
   const size_t bytes = static_cast<size_t>(r.x1 - r.x0) * layout(cb.format).bytes;
   for (int py = r.y0; py < r.y1; ++py) {
@@ -189,25 +189,24 @@ void read_pixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, 
   // Groups outside the framebuffer are undefined (§4.3.2) and not written.
   const int64_t x1 = std::min<int64_t>(int64_t{x} + width, fb->width);
   const int64_t y1 = std::min<int64_t>(int64_t{y} + height, fb->height);
-  const Region r{std::max(x, 0), std::max(y, 0), static_cast<int>(x1), static_cast<int>(y1),
-                 x, y, static_cast<uint8_t*>(data), image_layout(ctx.pack, width, format, type)};
+  const Region r{std::max(x, 0),
+                 std::max(y, 0),
+                 static_cast<int>(x1),
+                 static_cast<int>(y1),
+                 x,
+                 y,
+                 static_cast<uint8_t*>(data),
+                 image_layout(ctx.pack, width, format, type)};
   if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
   if (!depth && !r.layout.swap_bytes && copy_rows(fb->color, format, type, r)) return;
   switch (type) {
-    case GL_UNSIGNED_BYTE:
-      return pack<GLubyte>(*fb, format, r);
-    case GL_BYTE:
-      return pack<GLbyte>(*fb, format, r);
-    case GL_UNSIGNED_SHORT:
-      return pack<GLushort>(*fb, format, r);
-    case GL_SHORT:
-      return pack<GLshort>(*fb, format, r);
-    case GL_UNSIGNED_INT:
-      return pack<GLuint>(*fb, format, r);
-    case GL_INT:
-      return pack<GLint>(*fb, format, r);
-    default:
-      return pack<GLfloat>(*fb, format, r);
+    case GL_UNSIGNED_BYTE: return pack<GLubyte>(*fb, format, r);
+    case GL_BYTE: return pack<GLbyte>(*fb, format, r);
+    case GL_UNSIGNED_SHORT: return pack<GLushort>(*fb, format, r);
+    case GL_SHORT: return pack<GLshort>(*fb, format, r);
+    case GL_UNSIGNED_INT: return pack<GLuint>(*fb, format, r);
+    case GL_INT: return pack<GLint>(*fb, format, r);
+    default: return pack<GLfloat>(*fb, format, r);
   }
 }
 

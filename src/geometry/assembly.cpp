@@ -6,7 +6,10 @@ namespace {
 using Elements = std::vector<uint32_t>;
 
 void add(Elements& e, uint32_t a, uint32_t b) { e.insert(e.end(), {a, b}); }
-void add(Elements& e, uint32_t a, uint32_t b, uint32_t c) { e.insert(e.end(), {a, b, c}); }
+// A triangle: its three corners, then the vertex that provokes its flat colour.
+void add(Elements& e, uint32_t a, uint32_t b, uint32_t c, uint32_t provoking) {
+  e.insert(e.end(), {a, b, c, provoking});
+}
 
 void points(uint32_t n, Elements& e) {
   for (uint32_t i = 0; i < n; ++i) e.push_back(i);
@@ -28,52 +31,53 @@ void line_loop(uint32_t n, Elements& e) {
 }
 
 void triangles(uint32_t n, Elements& e) {
-  for (uint32_t i = 0; i + 2 < n; i += 3) add(e, i, i + 1, i + 2);
+  for (uint32_t i = 0; i + 2 < n; i += 3) add(e, i, i + 1, i + 2, i + 2);
 }
 
 // Odd triangles swap their first two vertices so all keep one winding.
 void triangle_strip(uint32_t n, Elements& e) {
   for (uint32_t i = 0; i + 2 < n; ++i) {
     const uint32_t odd = i & 1u;
-    add(e, i + odd, i + 1 - odd, i + 2);
+    add(e, i + odd, i + 1 - odd, i + 2, i + 2);
   }
 }
 
 void triangle_fan(uint32_t n, Elements& e) {
-  for (uint32_t i = 1; i + 1 < n; ++i) add(e, 0, i, i + 1);
+  for (uint32_t i = 1; i + 1 < n; ++i) add(e, 0, i, i + 1, i + 1);
 }
 
-// Split along the diagonal from the second to the fourth vertex, as Mesa does,
-// so that smooth-shaded quads interpolate the same way; v3 provokes.
+// Split along the diagonal from the first to the third vertex, as llvmpipe
+// does, so smooth-shaded quads interpolate the same way; v3 provokes both.
 void quads(uint32_t n, Elements& e) {
   for (uint32_t i = 0; i + 3 < n; i += 4) {
-    add(e, i, i + 1, i + 3);
-    add(e, i + 1, i + 2, i + 3);
+    add(e, i, i + 1, i + 2, i + 3);
+    add(e, i, i + 2, i + 3, i + 3);
   }
 }
 
-// Quad i is v2i, v2i+1, v2i+3, v2i+2 in winding order; v2i+3 provokes.
+// Quad i is v2i, v2i+1, v2i+3, v2i+2 in winding order, split from its first
+// to its third vertex as llvmpipe does; v2i+3 provokes.
 void quad_strip(uint32_t n, Elements& e) {
   for (uint32_t i = 0; i + 3 < n; i += 2) {
-    add(e, i + 2, i, i + 3);
-    add(e, i, i + 1, i + 3);
+    add(e, i, i + 1, i + 3, i + 3);
+    add(e, i, i + 3, i + 2, i + 3);
   }
 }
 
-// A fan around v0, rotated so that v0, the provoking vertex, comes last.
+// A fan around v0, the provoking vertex.
 void polygon(uint32_t n, Elements& e) {
-  for (uint32_t i = 1; i + 1 < n; ++i) add(e, i, i + 1, 0);
+  for (uint32_t i = 1; i + 1 < n; ++i) add(e, 0, i, i + 1, 0);
 }
 
 }  // namespace
 
-int vertices_per_primitive(GLenum mode) {
+int elements_per_primitive(GLenum mode) {
   switch (mode) {
     case GL_POINTS: return 1;
     case GL_LINES:
     case GL_LINE_STRIP:
     case GL_LINE_LOOP: return 2;
-    default: return 3;
+    default: return 4;
   }
 }
 

@@ -9,13 +9,14 @@
 
 namespace utahgl::geometry {
 
-// 1 for POINTS, 2 for the line modes, 3 for the polygon modes.
-int vertices_per_primitive(GLenum mode);
+// 1 for POINTS, 2 for the line modes, 4 for the polygon modes.
+int elements_per_primitive(GLenum mode);
 
 // Replaces `elements` with the indices of the complete primitives among `count`
-// vertices of `mode`, vertices_per_primitive(mode) per primitive; incomplete
-// ones are dropped. The last index of each is its provoking vertex (§2.14.7,
-// table 2.12), and every triangle keeps the winding of the primitive it came from.
+// vertices of `mode`, elements_per_primitive(mode) per primitive; incomplete
+// ones are dropped. A point is its vertex; a line is its two ends, the second
+// provoking (§2.14.7, table 2.12); a triangle is its three corners, keeping the
+// winding of the primitive it came from, then its provoking vertex.
 void assemble(GLenum mode, uint32_t count, std::vector<uint32_t>& elements);
 
 }  // namespace utahgl::geometry

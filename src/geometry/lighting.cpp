@@ -46,7 +46,8 @@ float attenuation(const PreparedLight& light, float d) {
 
 void light_face(const LightingState& lighting, const LightSetup& setup, Face face,
                 std::span<const glm::vec4> eye, std::span<const glm::vec3> normal,
-                std::span<const glm::vec4> color, FaceColors& out) {
+                std::span<const glm::vec4> color, const MaterialTrack& materials,
+                FaceColors& out) {
   const size_t n = normal.size();
   out.primary.resize(n);
   if (setup.separate_specular) out.secondary.resize(n);
@@ -55,8 +56,12 @@ void light_face(const LightingState& lighting, const LightSetup& setup, Face fac
       lighting.color_material && color_material_tracks_face(lighting.color_material_face, face);
   // §2.14.1: the back face is lit with its own material and the normal negated.
   const float sign = face == kFront ? 1.0f : -1.0f;
-  Material material = lighting.material[face];
+  Material material = materials.begin[face];
+  size_t change = 0;
   for (size_t i = 0; i < n; ++i) {
+    for (; change < materials.changes.size() && materials.changes[change].first_vertex <= i;
+         ++change)
+      material = materials.changes[change].materials[face];
     if (tracked) track_color(lighting.color_material_parameter, material, color[i]);
     const glm::vec3 v = setup.needs_eye ? glm::vec3(eye[i]) / eye[i].w : glm::vec3(0.0f);
     const LitColor c = light_vertex(setup, material, v, sign * normal[i]);
@@ -119,9 +124,10 @@ LitColor light_vertex(const LightSetup& setup, const Material& material, const g
 
 void light_vertices(const LightingState& lighting, const LightSetup& setup, bool two_sided,
                     std::span<const glm::vec4> eye, std::span<const glm::vec3> normal,
-                    std::span<const glm::vec4> color, std::array<FaceColors, 2>& out) {
-  light_face(lighting, setup, kFront, eye, normal, color, out[kFront]);
-  if (two_sided) light_face(lighting, setup, kBack, eye, normal, color, out[kBack]);
+                    std::span<const glm::vec4> color, const MaterialTrack& materials,
+                    std::array<FaceColors, 2>& out) {
+  light_face(lighting, setup, kFront, eye, normal, color, materials, out[kFront]);
+  if (two_sided) light_face(lighting, setup, kBack, eye, normal, color, materials, out[kBack]);
 }
 
 }  // namespace utahgl::geometry

@@ -48,11 +48,19 @@ LightSetup prepare_lights(const LightingState& lighting);
 LitColor light_vertex(const LightSetup& setup, const Material& material, const glm::vec3& eye,
                       const glm::vec3& normal);
 
+// The materials each vertex is lit with: `begin` from the first vertex,
+// then each change from its first vertex on (Material between Begin and End).
+struct MaterialTrack {
+  const Materials& begin;
+  std::span<const MaterialChange> changes;
+};
+
 // Lights every vertex for the front face (and the back one when `two_sided`),
 // with COLOR_MATERIAL applied per vertex; the colours come out clamped.
 // `eye` may be empty when !setup.needs_eye.
 void light_vertices(const LightingState& lighting, const LightSetup& setup, bool two_sided,
                     std::span<const glm::vec4> eye, std::span<const glm::vec3> normal,
-                    std::span<const glm::vec4> color, std::array<FaceColors, 2>& out);
+                    std::span<const glm::vec4> color, const MaterialTrack& materials,
+                    std::array<FaceColors, 2>& out);
 
 }  // namespace utahgl::geometry

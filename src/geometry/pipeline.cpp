@@ -23,7 +23,7 @@ void draw_lines(const raster::DrawState& ds, const PrimitiveSetup& setup, const 
 
 void draw_triangles(const raster::DrawState& ds, const PrimitiveSetup& setup, const Workspace& ws) {
   Fan fan;
-  for (size_t i = 0; i + 2 < ws.elements.size(); i += 3) {
+  for (size_t i = 0; i + 3 < ws.elements.size(); i += 4) {
     const int n = process_triangle(setup, ws, &ws.elements[i], fan);
     for (int k = 2; k < n; ++k) raster::triangle(ds, fan[0], fan[k - 1], fan[k]);
   }
@@ -44,7 +44,7 @@ void draw(Context& ctx, GLenum mode, const VertexBatch& batch) {
   const PrimitiveSetup setup = make_primitive_setup(ctx);
   process_vertices(ctx, batch, setup, ws);
   const raster::DrawState& ds = raster::prepare(ctx);
-  switch (vertices_per_primitive(mode)) {
+  switch (elements_per_primitive(mode)) {
     case 1: draw_points(ds, ws); break;
     case 2: draw_lines(ds, setup, ws); break;
     default: draw_triangles(ds, setup, ws); break;

@@ -17,7 +17,8 @@ raster::Vertex raster_vertex(const glm::vec4& window, const glm::vec4& primary,
   r.y = window.y;
   r.z = window.z;
   r.inv_w = window.w;
-  // §3.9: with no texturing yet, the colour sum is the last use of both colours.
+  // §3.9: raster::Vertex has one colour, so the colour sum is taken per vertex; it
+  // matches the per-fragment sum unless the sum saturates inside the primitive.
   r.color = color_sum(primary, secondary);
   r.texture_coords = texture_coords;
   return r;
@@ -72,7 +73,8 @@ int process_triangle(const PrimitiveSetup& setup, const Workspace& ws, const uin
   Face face;
   if (!select_face(setup, ws, v, face)) return 0;
   // §2.14.7: the flat colour is copied before clipping, so new vertices share it.
-  const uint32_t colored_by[3] = {setup.flat ? v[2] : v[0], setup.flat ? v[2] : v[1], v[2]};
+  const uint32_t colored_by[3] = {setup.flat ? v[3] : v[0], setup.flat ? v[3] : v[1],
+                                  setup.flat ? v[3] : v[2]};
   if (any == 0) {
     for (int k = 0; k < 3; ++k) out[k] = raster_vertex(ws, face, v[k], colored_by[k]);
     return 3;

@@ -32,7 +32,7 @@ PrimitiveSetup make_primitive_setup(const Context& ctx);
 // A clipped triangle as a fan around its first vertex.
 using Fan = std::array<raster::Vertex, kMaxClipVertices>;
 
-// Processes the triangle of batch vertices v[0..2] (v[2] provoking); returns
+// Processes the triangle of batch vertices v[0..2] (v[3] provoking); returns
 // the number of fan vertices, 0 when culled, clipped away or not finite.
 int process_triangle(const PrimitiveSetup& setup, const Workspace& ws, const uint32_t* v, Fan& out);
 

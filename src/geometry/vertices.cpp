@@ -24,7 +24,11 @@ void light(const Context& ctx, const VertexBatch& batch, bool two_sided, Workspa
     ws.eye.clear();
   }
   transform_normals(ctx.derived, ctx.transform, batch.normal, ws.normal);
-  light_vertices(ctx.lighting, lights, two_sided, ws.eye, ws.normal, batch.color, ws.colors);
+  const bool changes = !batch.material_changes.empty();
+  const MaterialTrack materials{changes ? batch.begin_materials : ctx.lighting.material,
+                                batch.material_changes};
+  light_vertices(ctx.lighting, lights, two_sided, ws.eye, ws.normal, batch.color, materials,
+                 ws.colors);
   ws.has_secondary = lights.separate_specular;
 }
 

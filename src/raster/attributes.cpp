@@ -35,9 +35,9 @@ fragment::Attributes triangle_attributes(const double (&x)[3], const double (&y)
   a.z = s.plane(v[0]->z, v[1]->z, v[2]->z);
   a.inv_w = s.plane(v[0]->inv_w, v[1]->inv_w, v[2]->inv_w);
   for (int k = 0; k < 4; ++k) {
-    a.color_over_w[k] = s.plane(double{v[0]->color[k]} * v[0]->inv_w,
-                                double{v[1]->color[k]} * v[1]->inv_w,
-                                double{v[2]->color[k]} * v[2]->inv_w);
+    a.color_over_w[k] =
+        s.plane(double{v[0]->color[k]} * v[0]->inv_w, double{v[1]->color[k]} * v[1]->inv_w,
+                double{v[2]->color[k]} * v[2]->inv_w);
     a.texture_over_w[k] = s.plane(double{v[0]->texture_coords[k]} * v[0]->inv_w,
                                   double{v[1]->texture_coords[k]} * v[1]->inv_w,
                                   double{v[2]->texture_coords[k]} * v[2]->inv_w);

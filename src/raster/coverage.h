@@ -57,8 +57,8 @@ inline uint64_t box_mask(const PixelRect& box, int bx, int by) {
   const int x_lo = std::max(box.x0 - bx, 0), x_hi = std::min(box.x1 - bx, kBlock);
   const int y_lo = std::max(box.y0 - by, 0), y_hi = std::min(box.y1 - by, kBlock);
   const uint64_t columns = ((1ull << x_hi) - 1) & ~((1ull << x_lo) - 1);
-  const uint64_t rows = (y_hi == kBlock ? ~0ull : (1ull << (kBlock * y_hi)) - 1) &
-                        ~((1ull << (kBlock * y_lo)) - 1);
+  const uint64_t rows =
+      (y_hi == kBlock ? ~0ull : (1ull << (kBlock * y_hi)) - 1) & ~((1ull << (kBlock * y_lo)) - 1);
   return (columns * 0x0101010101010101ull) & rows;
 }
 
@@ -87,7 +87,8 @@ void rasterize(const DrawState& ds, const std::array<EdgePlane, N>& edges, const
                const fragment::Attributes& attributes) {
   constexpr int kBlock = detail::kBlock;
   const int ox = box.x0 & ~(kBlock - 1), oy = box.y0 & ~(kBlock - 1);
-  std::array<int64_t, N> row_c, outer, inner;  // outer / inner: largest / smallest offset in a block
+  std::array<int64_t, N> row_c, outer,
+      inner;  // outer / inner: largest / smallest offset in a block
   for (size_t k = 0; k < N; ++k) {
     const EdgePlane& e = edges[k];
     row_c[k] = e.c + e.dcdx * ox + e.dcdy * oy;

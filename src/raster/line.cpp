@@ -60,23 +60,26 @@ Corners x_major_corners(TopDownPoint v1, TopDownPoint v2, float dx, float dy) {
     draw_end = y_intersect < 1.0f && y_intersect > 0.0f;
   }
 
+  // Whether the parallelogram already covers each end's pixel.
+  const bool will_draw_start = non_negative(-x1diff) != non_negative(dx);
+  const bool will_draw_end = non_negative(x2diff) == non_negative(-dx) || x2diff == 0.0f;
   float x_offset = 0.0f, y_offset = 0.0f, x_offset_end = 0.0f, y_offset_end = 0.0f;
   if (dx < 0.0f) {
     std::swap(v1, v2);  // v1 becomes the right end
-    if ((x1diff <= 0.0f) != draw_start) {
+    if (will_draw_start != draw_start) {
       x_offset_end = -x1diff - 0.5f;
       y_offset_end = x_offset_end * dydx;
     }
-    if ((x2diff > 0.0f) != draw_end) {
+    if (will_draw_end != draw_end) {
       x_offset = -x2diff - 0.5f;
       y_offset = x_offset * dydx;
     }
   } else {
-    if ((x1diff > 0.0f) != draw_start) {
+    if (will_draw_start != draw_start) {
       x_offset = -x1diff + 0.5f;
       y_offset = x_offset * dydx;
     }
-    if ((x2diff <= 0.0f) != draw_end) {
+    if (will_draw_end != draw_end) {
       x_offset_end = -x2diff + 0.5f;
       y_offset_end = x_offset_end * dydx;
     }
@@ -119,25 +122,25 @@ Corners y_major_corners(TopDownPoint v1, TopDownPoint v2, float dx, float dy) {
     draw_end = x_intersect < 1.0f && x_intersect >= 0.0f;
   }
 
-  // The bottom-edge fill rule of OSMesa's bottom-up buffer decides which
-  // ends the parallelogram already covers.
+  const bool will_draw_start = non_negative(y1diff) == non_negative(dy);
+  const bool will_draw_end = non_negative(-y2diff) == non_negative(dy) || y2diff == 0.0f;
   float x_offset = 0.0f, y_offset = 0.0f, x_offset_end = 0.0f, y_offset_end = 0.0f;
   if (dy > 0.0f) {
     std::swap(v1, v2);  // v1 becomes the upper end (smaller y')
-    if ((y1diff >= 0.0f) != draw_start) {
+    if (will_draw_start != draw_start) {
       y_offset_end = -y1diff + 0.5f;
       x_offset_end = y_offset_end * dxdy;
     }
-    if ((y2diff < 0.0f) != draw_end) {
+    if (will_draw_end != draw_end) {
       y_offset = -y2diff + 0.5f;
       x_offset = y_offset * dxdy;
     }
   } else {
-    if ((y1diff < 0.0f) != draw_start) {
+    if (will_draw_start != draw_start) {
       y_offset = -y1diff - 0.5f;
       x_offset = y_offset * dxdy;
     }
-    if ((y2diff >= 0.0f) != draw_end) {
+    if (will_draw_end != draw_end) {
       y_offset_end = -y2diff - 0.5f;
       x_offset_end = y_offset_end * dxdy;
     }

@@ -14,8 +14,7 @@ namespace {
 PixelRect draw_bounds(const Context& ctx, const Framebuffer& fb) {
   const auto& vp = ctx.transform.viewport;
   const int64_t x1 = int64_t{vp[0]} + vp[2], y1 = int64_t{vp[1]} + vp[3];
-  return {std::max(vp[0], 0), std::max(vp[1], 0),
-          static_cast<int>(std::min<int64_t>(x1, fb.width)),
+  return {std::max(vp[0], 0), std::max(vp[1], 0), static_cast<int>(std::min<int64_t>(x1, fb.width)),
           static_cast<int>(std::min<int64_t>(y1, fb.height))};
 }
 

@@ -55,23 +55,13 @@ struct Light {
   bool enabled = false;
 };
 
-// Table 6.10: material parameters, one per face.
-struct Material {
-  glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
-  glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
-  glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};
-  glm::vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};
-  float shininess = 0.0f;
-  glm::vec3 color_indexes{0.0f, 1.0f, 1.0f};  // ambient, diffuse, specular (index mode)
-};
-
 enum Face { kFront = 0, kBack = 1 };
 
 // Tables 6.9-6.11: colouring and lighting.
 struct LightingState {
   bool lighting = false;
   std::array<Light, kMaxLights> light{};
-  std::array<Material, 2> material{};
+  Materials material{};
   glm::vec4 light_model_ambient{0.2f, 0.2f, 0.2f, 1.0f};
   bool light_model_local_viewer = false;
   bool light_model_two_side = false;

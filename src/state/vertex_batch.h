@@ -2,6 +2,7 @@
 // arrays and display-list replay all hand one of these to geometry/.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -9,12 +10,33 @@
 
 namespace utahgl {
 
+// Table 6.10: material parameters, one per face.
+struct Material {
+  glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
+  glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
+  glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};
+  glm::vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};
+  float shininess = 0.0f;
+  glm::vec3 color_indexes{0.0f, 1.0f, 1.0f};  // ambient, diffuse, specular (index mode)
+};
+
+using Materials = std::array<Material, 2>;  // indexed by Face
+
+// §2.6.3: Material between Begin and End changes the material from vertex
+// `first_vertex` on; `materials` is the state after the change.
+struct MaterialChange {
+  uint32_t first_vertex = 0;
+  Materials materials;
+};
+
 struct VertexBatch {
   std::vector<glm::vec4> position;  // object coordinates
   std::vector<glm::vec3> normal;
   std::vector<glm::vec4> color;
   std::vector<glm::vec4> texture_coords;
   std::vector<uint8_t> edge_flag;
+  Materials begin_materials;                     // the materials at Begin, when changes follow
+  std::vector<MaterialChange> material_changes;  // in vertex order
 
   size_t size() const { return position.size(); }
   void clear() {
@@ -23,6 +45,7 @@ struct VertexBatch {
     color.clear();
     texture_coords.clear();
     edge_flag.clear();
+    material_changes.clear();
   }
 };
 

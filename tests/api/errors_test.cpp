@@ -76,8 +76,7 @@ TEST_F(ApiErrors, UnknownEnumsAreInvalidEnum) {
       {"glEnable(TRIANGLES)", [] { glEnable(GL_TRIANGLES); }, GL_INVALID_ENUM},
       {"glDisable(bogus)", [] { glDisable(kBogus); }, GL_INVALID_ENUM},
       {"glIsEnabled(bogus)", [] { EXPECT_EQ(glIsEnabled(kBogus), GL_FALSE); }, GL_INVALID_ENUM},
-      {"glLightfv(LIGHT0 + 8)", [&] { glLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, v4); },
-       GL_INVALID_ENUM},
+      {"glLightfv(LIGHT0 + 8)", [&] { glLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, v4); }, GL_INVALID_ENUM},
       {"glLightfv(bogus light)", [&] { glLightfv(kBogus, GL_DIFFUSE, v4); }, GL_INVALID_ENUM},
       {"glLightfv(SHININESS)", [&] { glLightfv(GL_LIGHT0, GL_SHININESS, v4); }, GL_INVALID_ENUM},
       {"glLightf(POSITION)", [] { glLightf(GL_LIGHT0, GL_POSITION, 1.0f); }, GL_INVALID_ENUM},
@@ -91,13 +90,11 @@ TEST_F(ApiErrors, UnknownEnumsAreInvalidEnum) {
       {"glLightModeli(COLOR_CONTROL, FRONT)",
        [] { glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_FRONT); }, GL_INVALID_ENUM},
       {"glMaterialfv(LEFT)", [&] { glMaterialfv(GL_LEFT, GL_AMBIENT, v4); }, GL_INVALID_ENUM},
-      {"glMaterialfv(POSITION)", [&] { glMaterialfv(GL_FRONT, GL_POSITION, v4); },
-       GL_INVALID_ENUM},
+      {"glMaterialfv(POSITION)", [&] { glMaterialfv(GL_FRONT, GL_POSITION, v4); }, GL_INVALID_ENUM},
       {"glMaterialf(AMBIENT)", [] { glMaterialf(GL_FRONT, GL_AMBIENT, 0.5f); }, GL_INVALID_ENUM},
       {"glGetMaterialfv(FRONT_AND_BACK)",
        [&] { glGetMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, out); }, GL_INVALID_ENUM},
-      {"glGetMaterialfv(bogus)", [&] { glGetMaterialfv(GL_FRONT, kBogus, out); },
-       GL_INVALID_ENUM},
+      {"glGetMaterialfv(bogus)", [&] { glGetMaterialfv(GL_FRONT, kBogus, out); }, GL_INVALID_ENUM},
       {"glColorMaterial(LEFT)", [] { glColorMaterial(GL_LEFT, GL_AMBIENT); }, GL_INVALID_ENUM},
       {"glColorMaterial(SHININESS)", [] { glColorMaterial(GL_FRONT, GL_SHININESS); },
        GL_INVALID_ENUM},
@@ -116,8 +113,7 @@ TEST_F(ApiErrors, UnknownEnumsAreInvalidEnum) {
       {"glPixelStorei(bogus)", [] { glPixelStorei(kBogus, 1); }, GL_INVALID_ENUM},
       {"glPixelStoref(bogus)", [] { glPixelStoref(kBogus, 1.0f); }, GL_INVALID_ENUM},
       {"glReadPixels(format TRIANGLES)",
-       [&] { glReadPixels(0, 0, 1, 1, GL_TRIANGLES, GL_UNSIGNED_BYTE, pixels); },
-       GL_INVALID_ENUM},
+       [&] { glReadPixels(0, 0, 1, 1, GL_TRIANGLES, GL_UNSIGNED_BYTE, pixels); }, GL_INVALID_ENUM},
       {"glReadPixels(type RGBA)", [&] { glReadPixels(0, 0, 1, 1, GL_RGBA, GL_RGBA, pixels); },
        GL_INVALID_ENUM},
   });
@@ -149,14 +145,12 @@ TEST_F(ApiErrors, OutOfRangeValuesAreInvalidValue) {
       {"glViewport height < 0", [] { glViewport(0, 0, 10, -1); }, GL_INVALID_VALUE},
       {"spot exponent 128.5", [] { glLightf(GL_LIGHT2, GL_SPOT_EXPONENT, 128.5f); },
        GL_INVALID_VALUE},
-      {"spot exponent -1", [] { glLightf(GL_LIGHT2, GL_SPOT_EXPONENT, -1.0f); },
-       GL_INVALID_VALUE},
+      {"spot exponent -1", [] { glLightf(GL_LIGHT2, GL_SPOT_EXPONENT, -1.0f); }, GL_INVALID_VALUE},
       {"spot cutoff 95", [] { glLightf(GL_LIGHT2, GL_SPOT_CUTOFF, 95.0f); }, GL_INVALID_VALUE},
       {"spot cutoff -1", [] { glLightf(GL_LIGHT2, GL_SPOT_CUTOFF, -1.0f); }, GL_INVALID_VALUE},
-      {"spot cutoff 179 (iv)", [] { glLighti(GL_LIGHT2, GL_SPOT_CUTOFF, 179); },
+      {"spot cutoff 179 (iv)", [] { glLighti(GL_LIGHT2, GL_SPOT_CUTOFF, 179); }, GL_INVALID_VALUE},
+      {"constant attenuation < 0", [] { glLightf(GL_LIGHT2, GL_CONSTANT_ATTENUATION, -0.5f); },
        GL_INVALID_VALUE},
-      {"constant attenuation < 0",
-       [] { glLightf(GL_LIGHT2, GL_CONSTANT_ATTENUATION, -0.5f); }, GL_INVALID_VALUE},
       {"linear attenuation < 0", [&] { glLightfv(GL_LIGHT2, GL_LINEAR_ATTENUATION, neg); },
        GL_INVALID_VALUE},
       {"quadratic attenuation < 0", [] { glLighti(GL_LIGHT2, GL_QUADRATIC_ATTENUATION, -1); },
@@ -187,12 +181,14 @@ TEST_F(ApiErrors, OutOfRangeValuesAreInvalidValue) {
 TEST_F(ApiErrors, RejectedClearLeavesTheBufferAlone) {
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();  // the buffer is the caller's to read once rendering is finished
   ASSERT_GL_ERROR(GL_NO_ERROR);
   EXPECT_EQ(Pixel(3, 4), (std::array<uint8_t, 4>{255, 255, 255, 255}));
   const std::vector<uint8_t> white = buffer_;
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT | 0x00000002u);
   EXPECT_GL_ERROR(GL_INVALID_VALUE);
+  glFinish();
   EXPECT_EQ(buffer_, white);
 }
 
@@ -211,7 +207,7 @@ TEST_F(ApiErrors, BoundaryValuesAreAccepted) {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glPixelStorei(GL_PACK_ALIGNMENT, 8);
   glClear(0);
-  glOrtho(-1, 1, -1, 1, 1, -1);  // n > f is allowed
+  glOrtho(-1, 1, -1, 1, 1, -1);   // n > f is allowed
   glFrustum(1, -1, 1, -1, 1, 2);  // l > r, b > t are allowed
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
@@ -272,6 +268,7 @@ TEST_F(ApiErrors, NonVertexCommandsBetweenBeginAndEnd) {
   };
   glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
   glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
   ASSERT_GL_ERROR(GL_NO_ERROR);
   const std::vector<uint8_t> pixels_before = buffer_;
   for (const auto& [name, call] : commands) {
@@ -285,6 +282,7 @@ TEST_F(ApiErrors, NonVertexCommandsBetweenBeginAndEnd) {
     EXPECT_GL_ERROR(GL_NO_ERROR);
     EXPECT_TRUE(SameState(before, TakeSnapshot()));
   }
+  glFinish();
   EXPECT_EQ(buffer_, pixels_before);
   for (float f : fout) EXPECT_EQ(f, 7.0f);
   for (uint8_t p : pixels) EXPECT_EQ(p, 7);
@@ -397,10 +395,10 @@ TEST_F(ApiErrors, MatrixStackOverflowAndUnderflow) {
 
 // §2.5: the first error is kept until GetError reads it; later ones are lost.
 TEST_F(ApiErrors, OnlyTheFirstErrorIsKept) {
-  glMatrixMode(kBogus);           // INVALID_ENUM
-  glViewport(0, 0, -1, -1);       // INVALID_VALUE
-  glPopMatrix();                  // STACK_UNDERFLOW
-  glEnd();                        // INVALID_OPERATION
+  glMatrixMode(kBogus);      // INVALID_ENUM
+  glViewport(0, 0, -1, -1);  // INVALID_VALUE
+  glPopMatrix();             // STACK_UNDERFLOW
+  glEnd();                   // INVALID_OPERATION
   EXPECT_GL_ERROR(GL_INVALID_ENUM);
   EXPECT_GL_ERROR(GL_NO_ERROR);
   glPopMatrix();

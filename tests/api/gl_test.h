@@ -71,7 +71,8 @@ struct NamedQuery {
   const char* name;
 };
 
-#define UTAHGL_Q(p, n) {p, n, #p}
+#define UTAHGL_Q(p, n) \
+  { p, n, #p }
 inline const std::vector<NamedQuery>& SnapshotQueries() {
   static const std::vector<NamedQuery> q = {
       UTAHGL_Q(GL_CURRENT_COLOR, 4),
@@ -197,8 +198,7 @@ class GLTest : public ::testing::Test {
     ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     ASSERT_NE(ctx_, nullptr);
     buffer_.assign(kWidth * kHeight * 4 + kGuard, kCanary);
-    ASSERT_EQ(OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kWidth, kHeight),
-              GL_TRUE);
+    ASSERT_EQ(OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kWidth, kHeight), GL_TRUE);
     ASSERT_GL_ERROR(GL_NO_ERROR);
   }
 

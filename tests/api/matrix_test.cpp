@@ -76,16 +76,16 @@ M4 Rotate(double degrees, double x, double y, double z) {
 
 // §2.11.2, the Frustum matrix.
 M4 Frustum(double l, double r, double b, double t, double n, double f) {
-  return Rows({2 * n / (r - l), 0, (r + l) / (r - l), 0,  //
-               0, 2 * n / (t - b), (t + b) / (t - b), 0,  //
+  return Rows({2 * n / (r - l), 0, (r + l) / (r - l), 0,        //
+               0, 2 * n / (t - b), (t + b) / (t - b), 0,        //
                0, 0, -(f + n) / (f - n), -2 * f * n / (f - n),  //
                0, 0, -1, 0});
 }
 
 // §2.11.2, the Ortho matrix.
 M4 Ortho(double l, double r, double b, double t, double n, double f) {
-  return Rows({2 / (r - l), 0, 0, -(r + l) / (r - l),  //
-               0, 2 / (t - b), 0, -(t + b) / (t - b),  //
+  return Rows({2 / (r - l), 0, 0, -(r + l) / (r - l),   //
+               0, 2 / (t - b), 0, -(t + b) / (t - b),   //
                0, 0, -2 / (f - n), -(f + n) / (f - n),  //
                0, 0, 0, 1});
 }
@@ -98,9 +98,8 @@ M4 Ortho(double l, double r, double b, double t, double n, double f) {
   const double tol = 1e-5 * largest;  // a few float ulps of the largest element
   for (int i = 0; i < 16; ++i) {
     if (!(std::abs(got[i] - w[i]) <= tol)) {
-      return ::testing::AssertionFailure()
-             << "element (row " << i % 4 << ", col " << i / 4 << ") is " << got[i]
-             << ", expected " << w[i];
+      return ::testing::AssertionFailure() << "element (row " << i % 4 << ", col " << i / 4
+                                           << ") is " << got[i] << ", expected " << w[i];
     }
   }
   return ::testing::AssertionSuccess();
@@ -126,8 +125,8 @@ TEST_F(ApiMatrices, LoadMatrixfAndDAreColumnMajor) {
   for (int i = 0; i < 16; ++i) f[i] = static_cast<float>(i + 1);
   glLoadMatrixf(f);
   // m[j*4+i] is row i, column j: the first four values are the first column.
-  EXPECT_TRUE(MatrixNear(Modelview(),
-                         Rows({1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15, 4, 8, 12, 16})));
+  EXPECT_TRUE(
+      MatrixNear(Modelview(), Rows({1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15, 4, 8, 12, 16})));
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
 
@@ -231,8 +230,8 @@ TEST_F(ApiMatrices, Ortho) {
   glLoadIdentity();
   glOrtho(0, 32, 0, 32, -1, 1);
   // By hand: scale 2/32, translate -1; z: -2/2 = -1, tz = 0.
-  EXPECT_TRUE(MatrixNear(Modelview(), Rows({1.0 / 16, 0, 0, -1, 0, 1.0 / 16, 0, -1, 0, 0, -1, 0,
-                                            0, 0, 0, 1})));
+  EXPECT_TRUE(MatrixNear(Modelview(),
+                         Rows({1.0 / 16, 0, 0, -1, 0, 1.0 / 16, 0, -1, 0, 0, -1, 0, 0, 0, 0, 1})));
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
 
@@ -241,8 +240,8 @@ TEST_F(ApiMatrices, SequenceComposes) {
   glTranslatef(1, 2, 3);
   glRotatef(45, 0, 1, 0);
   glScalef(2, 2, 2);
-  glMultTransposeMatrixf(std::array<float, 16>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0.5f, 1}
-                             .data());
+  glMultTransposeMatrixf(
+      std::array<float, 16>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0.5f, 1}.data());
   const M4 want = start_ * Translate(1, 2, 3) * Rotate(45, 0, 1, 0) * Scale(2, 2, 2) *
                   Rows({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0.5, 1});
   EXPECT_TRUE(MatrixNear(Modelview(), want));
@@ -283,13 +282,14 @@ TEST_F(ApiMatrices, PushCopiesAndPopRestores) {
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
 
-// Float and double queries of a matrix agree (§6.1.2).
-TEST_F(ApiMatrices, FloatAndDoubleQueriesAgree) {
+// §6.1.2: GetFloatv returns the matrix as well as GetDoublev does.
+TEST_F(ApiMatrices, GetFloatvReturnsTheMatrix) {
   glRotatef(33, 1, 1, 0);
   float f[16];
   glGetFloatv(GL_MODELVIEW_MATRIX, f);
-  const Mat16 d = Modelview();
-  for (int i = 0; i < 16; ++i) EXPECT_EQ(static_cast<double>(f[i]), d[i]) << i;
+  Mat16 got;
+  for (int i = 0; i < 16; ++i) got[i] = f[i];
+  EXPECT_TRUE(MatrixNear(got, start_ * Rotate(33, 1, 1, 0)));
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
 

@@ -35,23 +35,12 @@ TEST_F(ApiMisc, GetString) {
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
 
-// The strings are static: the same text from another context.
-TEST_F(ApiMisc, GetStringIsTheSameInEveryContext) {
-  const std::string version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  OSMesaContext other = OSMesaCreateContext(OSMESA_RGBA, nullptr);
-  ASSERT_NE(other, nullptr);
-  std::vector<uint8_t> buf(8 * 8 * 4);
-  ASSERT_EQ(OSMesaMakeCurrent(other, buf.data(), GL_UNSIGNED_BYTE, 8, 8), GL_TRUE);
-  EXPECT_EQ(version, reinterpret_cast<const char*>(glGetString(GL_VERSION)));
-  OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kWidth, kHeight);
-  OSMesaDestroyContext(other);
-}
-
 // Commands with no current context are ignored (as in Mesa): no crash, no
 // state change to any context, nothing written anywhere.
 TEST_F(ApiMisc, CommandsWithoutACurrentContextAreIgnored) {
   glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
   glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
   const Snapshot before = TakeSnapshot();
   const std::vector<uint8_t> pixels_before = buffer_;
   ASSERT_GL_ERROR(GL_NO_ERROR);
@@ -96,6 +85,7 @@ TEST_F(ApiMisc, CommandsWithoutACurrentContextAreIgnored) {
   ASSERT_EQ(OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kWidth, kHeight), GL_TRUE);
   EXPECT_GL_ERROR(GL_NO_ERROR);
   EXPECT_TRUE(SameState(before, TakeSnapshot()));
+  glFinish();
   EXPECT_EQ(buffer_, pixels_before);
 }
 

@@ -16,59 +16,59 @@ E assembled(GLenum mode, uint32_t count) {
 
 TEST(Assembly, Points) {
   EXPECT_EQ(assembled(GL_POINTS, 3), (E{0, 1, 2}));
-  EXPECT_EQ(vertices_per_primitive(GL_POINTS), 1);
+  EXPECT_EQ(elements_per_primitive(GL_POINTS), 1);
 }
 
 TEST(Assembly, Lines) {
   EXPECT_EQ(assembled(GL_LINES, 5), (E{0, 1, 2, 3}));  // the odd vertex is dropped
   EXPECT_EQ(assembled(GL_LINES, 1), E{});
-  EXPECT_EQ(vertices_per_primitive(GL_LINES), 2);
+  EXPECT_EQ(elements_per_primitive(GL_LINES), 2);
 }
 
 TEST(Assembly, LineStrip) {
   EXPECT_EQ(assembled(GL_LINE_STRIP, 4), (E{0, 1, 1, 2, 2, 3}));
   EXPECT_EQ(assembled(GL_LINE_STRIP, 1), E{});
-  EXPECT_EQ(vertices_per_primitive(GL_LINE_STRIP), 2);
+  EXPECT_EQ(elements_per_primitive(GL_LINE_STRIP), 2);
 }
 
 TEST(Assembly, LineLoopClosesOnTheFirstVertex) {
   EXPECT_EQ(assembled(GL_LINE_LOOP, 3), (E{0, 1, 1, 2, 2, 0}));
   EXPECT_EQ(assembled(GL_LINE_LOOP, 2), (E{0, 1, 1, 0}));
   EXPECT_EQ(assembled(GL_LINE_LOOP, 1), E{});
-  EXPECT_EQ(vertices_per_primitive(GL_LINE_LOOP), 2);
+  EXPECT_EQ(elements_per_primitive(GL_LINE_LOOP), 2);
 }
 
 TEST(Assembly, Triangles) {
-  EXPECT_EQ(assembled(GL_TRIANGLES, 8), (E{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(assembled(GL_TRIANGLES, 8), (E{0, 1, 2, 2, 3, 4, 5, 5}));
   EXPECT_EQ(assembled(GL_TRIANGLES, 2), E{});
-  EXPECT_EQ(vertices_per_primitive(GL_TRIANGLES), 3);
+  EXPECT_EQ(elements_per_primitive(GL_TRIANGLES), 4);
 }
 
 TEST(Assembly, TriangleStripKeepsWindingAndProvokesWithILast) {
-  EXPECT_EQ(assembled(GL_TRIANGLE_STRIP, 5), (E{0, 1, 2, 2, 1, 3, 2, 3, 4}));
+  EXPECT_EQ(assembled(GL_TRIANGLE_STRIP, 5), (E{0, 1, 2, 2, 2, 1, 3, 3, 2, 3, 4, 4}));
   EXPECT_EQ(assembled(GL_TRIANGLE_STRIP, 2), E{});
 }
 
 TEST(Assembly, TriangleFan) {
-  EXPECT_EQ(assembled(GL_TRIANGLE_FAN, 5), (E{0, 1, 2, 0, 2, 3, 0, 3, 4}));
+  EXPECT_EQ(assembled(GL_TRIANGLE_FAN, 5), (E{0, 1, 2, 2, 0, 2, 3, 3, 0, 3, 4, 4}));
   EXPECT_EQ(assembled(GL_TRIANGLE_FAN, 2), E{});
 }
 
 TEST(Assembly, QuadsProvokeWithTheFourthVertex) {
-  EXPECT_EQ(assembled(GL_QUADS, 11), (E{0, 1, 3, 1, 2, 3, 4, 5, 7, 5, 6, 7}));
+  EXPECT_EQ(assembled(GL_QUADS, 11), (E{0, 1, 2, 3, 0, 2, 3, 3, 4, 5, 6, 7, 4, 6, 7, 7}));
   EXPECT_EQ(assembled(GL_QUADS, 3), E{});
-  EXPECT_EQ(vertices_per_primitive(GL_QUADS), 3);
+  EXPECT_EQ(elements_per_primitive(GL_QUADS), 4);
 }
 
 TEST(Assembly, QuadStripProvokesWithTheLastOfEachQuad) {
-  EXPECT_EQ(assembled(GL_QUAD_STRIP, 7), (E{2, 0, 3, 0, 1, 3, 4, 2, 5, 2, 3, 5}));
+  EXPECT_EQ(assembled(GL_QUAD_STRIP, 7), (E{0, 1, 3, 3, 0, 3, 2, 3, 2, 3, 5, 5, 2, 5, 4, 5}));
   EXPECT_EQ(assembled(GL_QUAD_STRIP, 3), E{});
 }
 
 TEST(Assembly, PolygonProvokesWithTheFirstVertex) {
-  EXPECT_EQ(assembled(GL_POLYGON, 5), (E{1, 2, 0, 2, 3, 0, 3, 4, 0}));
+  EXPECT_EQ(assembled(GL_POLYGON, 5), (E{0, 1, 2, 0, 0, 2, 3, 0, 0, 3, 4, 0}));
   EXPECT_EQ(assembled(GL_POLYGON, 2), E{});
-  EXPECT_EQ(vertices_per_primitive(GL_POLYGON), 3);
+  EXPECT_EQ(elements_per_primitive(GL_POLYGON), 4);
 }
 
 TEST(Assembly, ReplacesPreviousContents) {

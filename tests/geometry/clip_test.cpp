@@ -64,8 +64,9 @@ TEST(Clip, CodesInsideGuardBandAreZero) {
 
 TEST(Clip, NearPlaneInterpolatesAttributes) {
   const ClipPlanes p = make_clip_planes(kViewport);
-  ClipPolygon poly = triangle(vertex({0, 0, 0, 1}, {0, 0, 0, 1}), vertex({1, 0, -3, 1}, {1, 1, 1, 1}),
-                              vertex({0, 1, 0, 1}, {0, 0, 0, 1}));
+  ClipPolygon poly =
+      triangle(vertex({0, 0, 0, 1}, {0, 0, 0, 1}), vertex({1, 0, -3, 1}, {1, 1, 1, 1}),
+               vertex({0, 1, 0, 1}, {0, 0, 0, 1}));
   ASSERT_TRUE(clip_polygon(p, kClipNear, poly));
   ASSERT_EQ(poly.n, 4);
   for (int i = 0; i < poly.n; ++i) EXPECT_GE(poly.v[i].position.z, -poly.v[i].position.w);
@@ -110,11 +111,10 @@ TEST(Clip, SharedEdgeClipsToIdenticalVertices) {
 
 TEST(Clip, GuardBandClippingStaysInsideTheBand) {
   const ClipPlanes p = make_clip_planes(kViewport);
-  ClipPolygon poly = triangle(vertex({-1e30f, -1, 0, 1}), vertex({1e30f, -1, 0, 1}),
-                              vertex({0, 1e30f, 0, 1}));
-  ASSERT_TRUE(clip_polygon(p, codes(p, {poly.v[0].position, poly.v[1].position,
-                                        poly.v[2].position}),
-                           poly));
+  ClipPolygon poly =
+      triangle(vertex({-1e30f, -1, 0, 1}), vertex({1e30f, -1, 0, 1}), vertex({0, 1e30f, 0, 1}));
+  ASSERT_TRUE(clip_polygon(
+      p, codes(p, {poly.v[0].position, poly.v[1].position, poly.v[2].position}), poly));
   const float limit = 1.0f + 2.0f * raster::kGuardBand / 100.0f;
   for (int i = 0; i < poly.n; ++i) {
     const glm::vec4& v = poly.v[i].position;
@@ -127,9 +127,8 @@ TEST(Clip, GuardBandClippingStaysInsideTheBand) {
 TEST(Clip, TriangleBehindTheEyeIsRemoved) {
   const ClipPlanes p = make_clip_planes(kViewport);
   ClipPolygon poly = triangle(vertex({0, 0, 0, -1}), vertex({1, 0, 0, -1}), vertex({0, 1, 0, -2}));
-  EXPECT_FALSE(clip_polygon(p, codes(p, {poly.v[0].position, poly.v[1].position,
-                                         poly.v[2].position}),
-                            poly));
+  EXPECT_FALSE(clip_polygon(
+      p, codes(p, {poly.v[0].position, poly.v[1].position, poly.v[2].position}), poly));
 }
 
 TEST(Clip, LineAgainstNearAndFar) {

@@ -38,7 +38,7 @@ Drawn triangles(Context& ctx, GLenum mode, const VertexBatch& batch) {
   process_vertices(ctx, batch, setup, ws);
   Drawn d;
   Fan fan;
-  for (size_t i = 0; i + 2 < ws.elements.size(); i += 3) {
+  for (size_t i = 0; i + 3 < ws.elements.size(); i += 4) {
     const int n = process_triangle(setup, ws, &ws.elements[i], fan);
     if (n) d.fans.emplace_back(fan.begin(), fan.begin() + n);
   }
@@ -66,7 +66,11 @@ TEST(Primitives, SmoothQuadInWindowCoordinates) {
   EXPECT_FLOAT_EQ(v.z, 0.5f);
   EXPECT_FLOAT_EQ(v.inv_w, 1.0f);
   EXPECT_EQ(v.color, kRed);
-  EXPECT_EQ(d.fans[0][2].color, kWhite);
+  // Split from the first to the third vertex, as llvmpipe splits quads.
+  EXPECT_EQ(d.fans[0][2].color, kBlue);
+  EXPECT_EQ(d.fans[1][0].color, kRed);
+  EXPECT_EQ(d.fans[1][1].color, kBlue);
+  EXPECT_EQ(d.fans[1][2].color, kWhite);
 }
 
 TEST(Primitives, FlatQuadTakesTheFourthVertexColor) {
@@ -147,8 +151,8 @@ TEST(Primitives, TwoSidedLightingPicksTheBackColorsForBackFaces) {
   l.material[kFront].diffuse = {1, 0, 0, 1};
   l.material[kBack].diffuse = {0, 1, 0, 1};
   VertexBatch cw;  // back-facing, its normal away from the light
-  for (const glm::vec4& p : {glm::vec4(0, 0, 0, 1), glm::vec4(0, 0.5f, 0, 1),
-                             glm::vec4(0.5f, 0, 0, 1)})
+  for (const glm::vec4& p :
+       {glm::vec4(0, 0, 0, 1), glm::vec4(0, 0.5f, 0, 1), glm::vec4(0.5f, 0, 0, 1)})
     add(cw, p, kWhite, {0, 0, -1});
   const Drawn d = triangles(ctx, GL_TRIANGLES, cw);
   ASSERT_EQ(d.fans.size(), 1u);

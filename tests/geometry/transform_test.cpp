@@ -59,8 +59,7 @@ TEST(Derived, RescaleFactorFromThirdRowOfInverse) {
 
   // Uniform scale 3 after a rotation: f = 3 and rescaled normals are unit again.
   ctx.transform.modelview.top() =
-      glm::scale(glm::rotate(glm::mat4(1.0f), 0.7f, glm::normalize(glm::vec3(1, 2, 3))),
-                 {3, 3, 3});
+      glm::scale(glm::rotate(glm::mat4(1.0f), 0.7f, glm::normalize(glm::vec3(1, 2, 3))), {3, 3, 3});
   ctx.dirty |= kDirtyMatrices;
   update_derived_state(ctx);
   EXPECT_NEAR(ctx.derived.rescale_factor, 3.0f, kTol);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <deque>
 #include <functional>
 #include <latch>
 #include <limits>
@@ -63,8 +64,13 @@ class GuardedBuffer {
 using Rgba = std::vector<uint8_t>;
 
 // Releases whatever the test left current and destroys its contexts.
+// Buffers belong to the fixture so they outlive the contexts rendering into
+// them (a renderer may write at the flush that releasing a context causes).
 class OSMesa : public ::testing::Test {
  protected:
+  GuardedBuffer& NewBuffer(int width, int height, int bpp, int row_length = 0) {
+    return buffers_.emplace_back(width, height, bpp, row_length);
+  }
   OSMesaContext Create(GLenum format, int depth = 24) {
     OSMesaContext c = OSMesaCreateContextExt(format, depth, 0, 0, nullptr);
     if (c) contexts_.push_back(c);
@@ -75,6 +81,7 @@ class OSMesa : public ::testing::Test {
     for (OSMesaContext c : contexts_) OSMesaDestroyContext(c);
   }
   std::vector<OSMesaContext> contexts_;
+  std::deque<GuardedBuffer> buffers_;
 };
 
 GLint OSMesaInt(GLint pname) {
@@ -120,13 +127,18 @@ TEST_F(OSMesa, CreateContextAttribs) {
   OSMesaContext c = OSMesaCreateContextAttribs(plain, nullptr);
   ASSERT_NE(c, nullptr);
   contexts_.push_back(c);
-  GuardedBuffer buf(8, 8, 4);
+  GuardedBuffer& buf = NewBuffer(8, 8, 4);
   ASSERT_EQ(OSMesaMakeCurrent(c, buf.data(), GL_UNSIGNED_BYTE, 8, 8), GL_TRUE);
   EXPECT_EQ(OSMesaInt(OSMESA_FORMAT), OSMESA_BGRA);
   EXPECT_GE(GetInt(GL_DEPTH_BITS), 24);
 
-  const int compat_15[] = {OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 1,
-                           OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+  const int compat_15[] = {OSMESA_PROFILE,
+                           OSMESA_COMPAT_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           1,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           5,
+                           0};
   OSMesaContext c15 = OSMesaCreateContextAttribs(compat_15, nullptr);
   EXPECT_NE(c15, nullptr);
   if (c15) contexts_.push_back(c15);
@@ -141,8 +153,8 @@ TEST_F(OSMesa, CreateContextAttribsRejectsWhatItCannotMake) {
   EXPECT_EQ(OSMesaCreateContextAttribs(core, nullptr), nullptr);
   const int gl32[] = {OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 2, 0};
   EXPECT_EQ(OSMesaCreateContextAttribs(gl32, nullptr), nullptr);
-  const int gl30_compat[] = {OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION,
-                             3, 0};
+  const int gl30_compat[] = {OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                             0};
   EXPECT_EQ(OSMesaCreateContextAttribs(gl30_compat, nullptr), nullptr);
   const int bad_format[] = {OSMESA_FORMAT, 0x7ABC, 0};
   EXPECT_EQ(OSMesaCreateContextAttribs(bad_format, nullptr), nullptr);
@@ -150,7 +162,7 @@ TEST_F(OSMesa, CreateContextAttribsRejectsWhatItCannotMake) {
 
 // The depth buffer asked for is the one GL reports (§6.1.2 DEPTH_BITS).
 TEST_F(OSMesa, DepthBitsAsRequested) {
-  GuardedBuffer buf(4, 4, 4);
+  GuardedBuffer& buf = NewBuffer(4, 4, 4);
   for (int bits : {0, 16, 24}) {
     SCOPED_TRACE(bits);
     OSMesaContext c = Create(OSMESA_RGBA, bits);
@@ -170,8 +182,8 @@ TEST_F(OSMesa, MakeCurrentFailuresChangeNothing) {
   OSMesaContext b = Create(OSMESA_RGBA);
   ASSERT_NE(a, nullptr);
   ASSERT_NE(b, nullptr);
-  GuardedBuffer buf_a(16, 16, 4);
-  GuardedBuffer other(16, 16, 4);
+  GuardedBuffer& buf_a = NewBuffer(16, 16, 4);
+  GuardedBuffer& other = NewBuffer(16, 16, 4);
   ASSERT_EQ(OSMesaMakeCurrent(a, buf_a.data(), GL_UNSIGNED_BYTE, 16, 16), GL_TRUE);
   const GLint max_w = OSMesaInt(OSMESA_MAX_WIDTH);
   const GLint max_h = OSMesaInt(OSMESA_MAX_HEIGHT);
@@ -214,6 +226,7 @@ TEST_F(OSMesa, MakeCurrentFailuresChangeNothing) {
     EXPECT_EQ(color, buf_a.data());
     buf_a.Fill(0);
     glClear(GL_COLOR_BUFFER_BIT);  // still renders into a's buffer
+    glFinish();
     EXPECT_EQ(buf_a.pixel(15, 15), (Rgba{51, 102, 153, 204}));
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   }
@@ -225,7 +238,7 @@ TEST_F(OSMesa, MakeCurrentFailuresChangeNothing) {
 // Mesa's contract: MakeCurrent(NULL, NULL, ...) releases the current context.
 TEST_F(OSMesa, MakeCurrentNullReleases) {
   OSMesaContext a = Create(OSMESA_RGBA);
-  GuardedBuffer buf(8, 8, 4);
+  GuardedBuffer& buf = NewBuffer(8, 8, 4);
   ASSERT_EQ(OSMesaMakeCurrent(a, buf.data(), GL_UNSIGNED_BYTE, 8, 8), GL_TRUE);
   EXPECT_EQ(OSMesaGetCurrentContext(), a);
   EXPECT_EQ(OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0), GL_TRUE);
@@ -245,7 +258,9 @@ TEST_F(OSMesa, SeveralContextsAndSwitching) {
   OSMesaContext b = Create(OSMESA_BGRA, 16);
   OSMesaContext c = Create(OSMESA_RGB, 0);
   ASSERT_TRUE(a && b && c);
-  GuardedBuffer buf_a(32, 32, 4), buf_b(16, 8, 4), buf_c(5, 7, 3);
+  GuardedBuffer& buf_a = NewBuffer(32, 32, 4);
+  GuardedBuffer& buf_b = NewBuffer(16, 8, 4);
+  GuardedBuffer& buf_c = NewBuffer(5, 7, 3);
 
   ASSERT_EQ(OSMesaMakeCurrent(a, buf_a.data(), GL_UNSIGNED_BYTE, 32, 32), GL_TRUE);
   glClearColor(1, 0, 0, 1);
@@ -257,11 +272,13 @@ TEST_F(OSMesa, SeveralContextsAndSwitching) {
   EXPECT_EQ(GetInts(GL_VIEWPORT, 4), (std::vector<GLint>{0, 0, 16, 8}));
   glClearColor(0, 0, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
   ASSERT_EQ(OSMesaMakeCurrent(c, buf_c.data(), GL_UNSIGNED_BYTE, 5, 7), GL_TRUE);
   EXPECT_EQ(GetInt(GL_ALPHA_BITS), 0);
   EXPECT_EQ(GetInt(GL_DEPTH_BITS), 0);
   glClearColor(0, 1, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
 
   ASSERT_EQ(OSMesaMakeCurrent(a, buf_a.data(), GL_UNSIGNED_BYTE, 32, 32), GL_TRUE);
   EXPECT_EQ(GetFloats(GL_COLOR_CLEAR_VALUE, 4), (std::vector<float>{1, 0, 0, 1}));
@@ -269,6 +286,7 @@ TEST_F(OSMesa, SeveralContextsAndSwitching) {
   EXPECT_EQ(GetInts(GL_VIEWPORT, 4), (std::vector<GLint>{0, 0, 32, 32}));
   EXPECT_EQ(OSMesaInt(OSMESA_WIDTH), 32);
   glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
 
   EXPECT_EQ(buf_a.pixel(0, 0), (Rgba{255, 0, 0, 255}));
   EXPECT_EQ(buf_a.pixel(31, 31), (Rgba{255, 0, 0, 255}));
@@ -299,7 +317,8 @@ TEST_F(OSMesa, DestroyContexts) {
 // only, within its size; §2.11.1: the viewport is set only the first time.
 TEST_F(OSMesa, NewBufferSizeOnMakeCurrent) {
   OSMesaContext a = Create(OSMESA_RGBA);
-  GuardedBuffer big(32, 32, 4), small(16, 8, 4);
+  GuardedBuffer& big = NewBuffer(32, 32, 4);
+  GuardedBuffer& small = NewBuffer(16, 8, 4);
   ASSERT_EQ(OSMesaMakeCurrent(a, big.data(), GL_UNSIGNED_BYTE, 32, 32), GL_TRUE);
   ASSERT_EQ(OSMesaMakeCurrent(a, small.data(), GL_UNSIGNED_BYTE, 16, 8), GL_TRUE);
   EXPECT_EQ(OSMesaInt(OSMESA_WIDTH), 16);
@@ -308,12 +327,14 @@ TEST_F(OSMesa, NewBufferSizeOnMakeCurrent) {
   glDisable(GL_DITHER);
   glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glFinish();
   for (int r = 0; r < 8; ++r)
     for (int x = 0; x < 16; ++x) ASSERT_EQ(small.pixel(r, x), (Rgba{51, 102, 153, 204}));
   // A primitive covering the 32x32 viewport stays inside the 16x8 buffer.
   glEnable(GL_DEPTH_TEST);
   glColor3f(1, 1, 1);
   glRectf(-1, -1, 1, 1);
+  glFinish();
   EXPECT_EQ(small.pixel(7, 15), (Rgba{255, 255, 255, 255}));
   EXPECT_TRUE(small.GuardsIntact());
   for (uint8_t v : big.Contents()) ASSERT_EQ(v, GuardedBuffer::kCanary);
@@ -322,7 +343,7 @@ TEST_F(OSMesa, NewBufferSizeOnMakeCurrent) {
 
 TEST_F(OSMesa, GetIntegerv) {
   OSMesaContext a = Create(OSMESA_BGR);
-  GuardedBuffer buf(24, 10, 3);
+  GuardedBuffer& buf = NewBuffer(24, 10, 3);
   ASSERT_EQ(OSMesaMakeCurrent(a, buf.data(), GL_UNSIGNED_BYTE, 24, 10), GL_TRUE);
   EXPECT_EQ(OSMesaInt(OSMESA_WIDTH), 24);
   EXPECT_EQ(OSMesaInt(OSMESA_HEIGHT), 10);
@@ -339,6 +360,25 @@ TEST_F(OSMesa, GetIntegerv) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// utahgl's rule (Mesa 22 ignores both silently and even keeps a row length of
+// -1): an unknown name is GL_INVALID_ENUM on the current context, a negative
+// row length GL_INVALID_VALUE, and neither changes anything.
+TEST_F(OSMesa, GetIntegervAndPixelStoreErrors) {
+  OSMesaContext a = Create(OSMESA_RGBA);
+  GuardedBuffer& buf = NewBuffer(8, 8, 4);
+  ASSERT_EQ(OSMesaMakeCurrent(a, buf.data(), GL_UNSIGNED_BYTE, 8, 8), GL_TRUE);
+  GLint v = 42;
+  OSMesaGetIntegerv(0x7ABC, &v);
+  EXPECT_EQ(v, 42);
+  EXPECT_GL_ERROR(GL_INVALID_ENUM);
+  OSMesaPixelStore(0x7ABC, 1);
+  EXPECT_GL_ERROR(GL_INVALID_ENUM);
+  OSMesaPixelStore(OSMESA_ROW_LENGTH, -1);
+  EXPECT_GL_ERROR(GL_INVALID_VALUE);
+  EXPECT_EQ(OSMesaInt(OSMESA_ROW_LENGTH), 0);
+  EXPECT_EQ(OSMesaInt(OSMESA_Y_UP), 1);
+}
+
 // Renders a red rect over the lower-left quadrant of a black 32x32 frame.
 void DrawLowerLeftQuadrant() {
   glDisable(GL_DITHER);
@@ -346,18 +386,19 @@ void DrawLowerLeftQuadrant() {
   glClear(GL_COLOR_BUFFER_BIT);
   glColor4f(1, 0, 0, 1);
   glRectf(-1, -1, 0, 0);  // window x, y in [0, 16): 16 x 16 pixel centres
+  glFinish();
 }
 
 // OSMESA_Y_UP 1 (the default): row 0 of the buffer is the bottom of the image.
 TEST_F(OSMesa, YUpPutsRowZeroAtTheBottom) {
   OSMesaContext a = Create(OSMESA_RGBA);
-  GuardedBuffer buf(32, 32, 4);
+  GuardedBuffer& buf = NewBuffer(32, 32, 4);
   ASSERT_EQ(OSMesaMakeCurrent(a, buf.data(), GL_UNSIGNED_BYTE, 32, 32), GL_TRUE);
   DrawLowerLeftQuadrant();
   for (int r = 0; r < 32; ++r) {
     for (int x = 0; x < 32; ++x) {
       const bool red = r < 16 && x < 16;
-      ASSERT_EQ(buf.pixel(r, x), red ? Rgba{255, 0, 0, 255} : Rgba{0, 0, 0, 0})
+      ASSERT_EQ(buf.pixel(r, x), (red ? Rgba{255, 0, 0, 255} : Rgba{0, 0, 0, 0}))
           << "memory row " << r << ", x " << x;
     }
   }
@@ -367,14 +408,14 @@ TEST_F(OSMesa, YUpPutsRowZeroAtTheBottom) {
 // OSMESA_Y_UP 0: row 0 of the buffer is the top of the image.
 TEST_F(OSMesa, YDownPutsRowZeroAtTheTop) {
   OSMesaContext a = Create(OSMESA_RGBA);
-  GuardedBuffer buf(32, 32, 4);
+  GuardedBuffer& buf = NewBuffer(32, 32, 4);
   ASSERT_EQ(OSMesaMakeCurrent(a, buf.data(), GL_UNSIGNED_BYTE, 32, 32), GL_TRUE);
   OSMesaPixelStore(OSMESA_Y_UP, 0);
   DrawLowerLeftQuadrant();
   for (int r = 0; r < 32; ++r) {
     for (int x = 0; x < 32; ++x) {
       const bool red = r >= 16 && x < 16;
-      ASSERT_EQ(buf.pixel(r, x), red ? Rgba{255, 0, 0, 255} : Rgba{0, 0, 0, 0})
+      ASSERT_EQ(buf.pixel(r, x), (red ? Rgba{255, 0, 0, 255} : Rgba{0, 0, 0, 0}))
           << "memory row " << r << ", x " << x;
     }
   }
@@ -393,7 +434,7 @@ TEST_F(OSMesa, RowLengthLeavesTheRestOfEachRow) {
   for (int y_up : {1, 0}) {
     SCOPED_TRACE(y_up ? "Y_UP 1" : "Y_UP 0");
     OSMesaContext a = Create(OSMESA_RGBA);
-    GuardedBuffer buf(32, 32, 4, 40);
+    GuardedBuffer& buf = NewBuffer(32, 32, 4, 40);
     ASSERT_EQ(OSMesaMakeCurrent(a, buf.data(), GL_UNSIGNED_BYTE, 32, 32), GL_TRUE);
     OSMesaPixelStore(OSMESA_ROW_LENGTH, 40);
     OSMesaPixelStore(OSMESA_Y_UP, y_up);
@@ -401,7 +442,7 @@ TEST_F(OSMesa, RowLengthLeavesTheRestOfEachRow) {
     for (int r = 0; r < 32; ++r) {
       const int y = y_up ? r : 31 - r;
       for (int x = 0; x < 40; ++x) {
-        const Rgba want = x >= 32                 ? Rgba(4, GuardedBuffer::kCanary)
+        const Rgba want = x >= 32              ? Rgba(4, GuardedBuffer::kCanary)
                           : (y < 16 && x < 16) ? Rgba{255, 0, 0, 255}
                                                : Rgba{0, 0, 0, 0};
         ASSERT_EQ(buf.pixel(r, x), want) << "memory row " << r << ", x " << x;
@@ -416,7 +457,7 @@ TEST_F(OSMesa, GetColorBuffer) {
   GLint w = -1, h = -1, f = -1;
   void* p = &w;
   EXPECT_EQ(OSMesaGetColorBuffer(a, &w, &h, &f, &p), GL_FALSE);  // no buffer yet
-  GuardedBuffer buf(12, 9, 4);
+  GuardedBuffer& buf = NewBuffer(12, 9, 4);
   ASSERT_EQ(OSMesaMakeCurrent(a, buf.data(), GL_UNSIGNED_BYTE, 12, 9), GL_TRUE);
   EXPECT_EQ(OSMesaGetColorBuffer(a, &w, &h, &f, &p), GL_TRUE);
   EXPECT_EQ(w, 12);
@@ -428,7 +469,7 @@ TEST_F(OSMesa, GetColorBuffer) {
 // The depth buffer: present when asked for, cleared by glClear.
 TEST_F(OSMesa, GetDepthBuffer) {
   OSMesaContext a = Create(OSMESA_RGBA, 24);
-  GuardedBuffer buf(8, 6, 4);
+  GuardedBuffer& buf = NewBuffer(8, 6, 4);
   ASSERT_EQ(OSMesaMakeCurrent(a, buf.data(), GL_UNSIGNED_BYTE, 8, 6), GL_TRUE);
   GLint w = 0, h = 0, bpv = 0;
   void* p = nullptr;
@@ -442,11 +483,13 @@ TEST_F(OSMesa, GetDepthBuffer) {
   };
   glClearDepth(1.0);
   glClear(GL_DEPTH_BUFFER_BIT);
+  glFinish();
   const uint32_t far = value(0);
   EXPECT_NE(far, 0u);
   for (int i = 0; i < w * h; ++i) ASSERT_EQ(value(i), far) << i;
   glClearDepth(0.0);
   glClear(GL_DEPTH_BUFFER_BIT);
+  glFinish();
   for (int i = 0; i < w * h; ++i) ASSERT_EQ(value(i), 0u) << i;
   // A context without depth has none to give.
   OSMesaContext nodepth = Create(OSMESA_RGBA, 0);
@@ -483,17 +526,20 @@ TEST_F(OSMesa, FormatByteOrder) {
     SCOPED_TRACE(f.name);
     OSMesaContext a = Create(f.format, 0);
     ASSERT_NE(a, nullptr);
-    GuardedBuffer buf(kW, kH, f.bpp);
+    GuardedBuffer& buf = NewBuffer(kW, kH, f.bpp);
     ASSERT_EQ(OSMesaMakeCurrent(a, buf.data(), GL_UNSIGNED_BYTE, kW, kH), GL_TRUE);
     glDisable(GL_DITHER);  // §4.1.9: exact colours then land exactly
     glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
     glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
     for (int r = 0; r < kH; ++r)
       for (int x = 0; x < kW; ++x) ASSERT_EQ(buf.pixel(r, x), f.bytes) << r << "," << x;
-    // The same colour drawn: glRect over the left 3 columns (x < 3/7 of the width).
-    buf.Fill(0);
+    // The same colour drawn over a cleared frame: glRect over the left 3 columns.
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
     glColor4f(0.2f, 0.4f, 0.6f, 0.8f);
     glRectf(-1.0f, -1.0f, -1.0f + 2.0f * 3.0f / kW, 1.0f);
+    glFinish();
     for (int r = 0; r < kH; ++r)
       for (int x = 0; x < kW; ++x)
         ASSERT_EQ(buf.pixel(r, x), x < 3 ? f.bytes : Rgba(f.bpp, 0)) << r << "," << x;
@@ -549,7 +595,7 @@ TEST_F(OSMesa, TwoThreadsAtOnce) {
     OSMesaDestroyContext(c);
   };
   OSMesaContext mine = Create(OSMESA_RGBA);
-  GuardedBuffer main_buf(4, 4, 4);
+  GuardedBuffer& main_buf = NewBuffer(4, 4, 4);
   ASSERT_EQ(OSMesaMakeCurrent(mine, main_buf.data(), GL_UNSIGNED_BYTE, 4, 4), GL_TRUE);
   std::thread t0(worker, 0), t1(worker, 1);
   t0.join();
@@ -578,22 +624,31 @@ class OSMesaBadInput : public OSMesa {
     glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glFinish();
     glViewport(kVp, kVp, kSize - 2 * kVp, kSize - 2 * kVp);
   }
 
-  // True when every pixel outside the viewport still has the clear colour.
-  ::testing::AssertionResult OutsideViewportUntouched() {
+  // True when every pixel more than `margin` pixels outside the viewport still
+  // has the clear colour. Polygons are clipped to the viewport exactly (margin
+  // 0); a point or line on the edge of the view volume may rasterize pixels
+  // just beyond it (§3.3, §3.4: nothing scissors to the viewport), so 1.
+  ::testing::AssertionResult OutsideViewportUntouched(int margin = 0) {
+    glFinish();
     if (!buf_.GuardsIntact()) return ::testing::AssertionFailure() << "guard bytes overwritten";
+    const int lo = kVp - margin, hi = kSize - kVp + margin;
     for (int y = 0; y < kSize; ++y)
       for (int x = 0; x < kSize; ++x) {
-        const bool inside = x >= kVp && x < kSize - kVp && y >= kVp && y < kSize - kVp;
+        const bool inside = x >= lo && x < hi && y >= lo && y < hi;
         if (!inside && buf_.pixel(y, x) != Rgba{51, 102, 153, 204})
           return ::testing::AssertionFailure() << "pixel " << x << "," << y << " written";
       }
     return ::testing::AssertionSuccess();
   }
 
-  bool Unchanged() { return buf_.Contents() == cleared_; }
+  bool Unchanged() {
+    glFinish();
+    return buf_.Contents() == cleared_;
+  }
 
   OSMesaContext ctx_ = nullptr;
   GuardedBuffer buf_{kSize, kSize, 4};
@@ -627,8 +682,8 @@ TEST_F(OSMesaBadInput, NonFiniteAndHugeCoordinates) {
       {"mixed sign w", {{-1, -1, 0, -1}, {1, -1, 0, 1}, {0, 1, 0, 1}}},
       {"denormals", {{1e-40f, 0, 0, 1}, {0, 1e-40f, 0, 1}, {-1e-40f, -1e-40f, 0, 1}}},
   };
-  const GLenum modes[] = {GL_TRIANGLES,      GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_POLYGON,
-                          GL_POINTS,         GL_LINES,          GL_LINE_STRIP,   GL_LINE_LOOP};
+  const GLenum modes[] = {GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_POLYGON,
+                          GL_POINTS,    GL_LINES,          GL_LINE_STRIP,   GL_LINE_LOOP};
   for (bool depth : {false, true}) {
     for (const auto& [name, verts] : cases) {
       for (GLenum mode : modes) {
@@ -641,7 +696,8 @@ TEST_F(OSMesaBadInput, NonFiniteAndHugeCoordinates) {
           glDisable(GL_DEPTH_TEST);
         glColor3f(1, 1, 1);
         Draw(mode, verts);
-        ASSERT_TRUE(OutsideViewportUntouched());
+        const bool polygon = mode >= GL_TRIANGLES;
+        ASSERT_TRUE(OutsideViewportUntouched(polygon ? 0 : 1));
       }
     }
   }
@@ -651,12 +707,14 @@ TEST_F(OSMesaBadInput, NonFiniteAndHugeCoordinates) {
 // The same through lighting and non-finite normals, colours and matrices.
 TEST_F(OSMesaBadInput, NonFiniteStateAndMatrices) {
   const std::vector<std::pair<const char*, std::function<void()>>> setups = {
-      {"NaN normal, lighting", [] {
+      {"NaN normal, lighting",
+       [] {
          glEnable(GL_LIGHTING);
          glEnable(GL_LIGHT0);
          glNormal3f(kNaN, kNaN, kNaN);
        }},
-      {"zero normal, normalize", [] {
+      {"zero normal, normalize",
+       [] {
          glEnable(GL_LIGHTING);
          glEnable(GL_LIGHT0);
          glEnable(GL_NORMALIZE);
@@ -665,23 +723,27 @@ TEST_F(OSMesaBadInput, NonFiniteStateAndMatrices) {
       {"Inf colour", [] { glColor4f(kInf, -kInf, kNaN, kInf); }},
       {"NaN modelview", [] { glScalef(kNaN, 1, 1); }},
       {"Inf modelview", [] { glTranslatef(kInf, 0, 0); }},
-      {"huge projection", [] {
+      {"huge projection",
+       [] {
          glMatrixMode(GL_PROJECTION);
          glScalef(1e30f, 1e30f, 1e30f);
          glMatrixMode(GL_MODELVIEW);
        }},
-      {"singular modelview", [] {
+      {"singular modelview",
+       [] {
          glEnable(GL_LIGHTING);
          glEnable(GL_LIGHT0);
          glScalef(0, 0, 0);
        }},
-      {"NaN ortho", [] {
+      {"NaN ortho",
+       [] {
          glMatrixMode(GL_PROJECTION);
          glOrtho(kNaN, 1, -1, 1, -1, 1);
          glMatrixMode(GL_MODELVIEW);
        }},
       {"NaN depth range", [] { glDepthRange(kNaN, kNaN); }},
-      {"NaN light position", [] {
+      {"NaN light position",
+       [] {
          glEnable(GL_LIGHTING);
          glEnable(GL_LIGHT0);
          const float p[4] = {kNaN, 0, 1, 1};
@@ -717,29 +779,61 @@ TEST_F(OSMesaBadInput, NonFiniteStateAndMatrices) {
 // (too few vertices) are ignored.
 TEST_F(OSMesaBadInput, DegenerateAndIncompletePrimitivesDrawNothing) {
   const std::vector<std::pair<const char*, std::function<void()>>> draws = {
-      {"all vertices equal", [] { Draw(GL_TRIANGLES, {{0.1f, 0.1f, 0, 1}, {0.1f, 0.1f, 0, 1},
-                                                      {0.1f, 0.1f, 0, 1}}); }},
-      {"collinear", [] { Draw(GL_TRIANGLES, {{-1, -1, 0, 1}, {0.3f, 0.3f, 0, 1},
-                                             {1, 1, 0, 1}}); }},
-      {"collinear horizontal", [] { Draw(GL_TRIANGLES, {{-1, 0.3f, 0, 1}, {1, 0.3f, 0, 1},
-                                                        {0, 0.3f, 0, 1}}); }},
+      {"all vertices equal",
+       [] {
+         Draw(GL_TRIANGLES, {{0.1f, 0.1f, 0, 1}, {0.1f, 0.1f, 0, 1}, {0.1f, 0.1f, 0, 1}});
+       }},
+      {"collinear",
+       [] {
+         Draw(GL_TRIANGLES, {{-1, -1, 0, 1}, {0.3f, 0.3f, 0, 1}, {1, 1, 0, 1}});
+       }},
+      {"collinear horizontal",
+       [] {
+         Draw(GL_TRIANGLES, {{-1, 0.3f, 0, 1}, {1, 0.3f, 0, 1}, {0, 0.3f, 0, 1}});
+       }},
       {"zero-width rect", [] { glRectf(0.25f, -1, 0.25f, 1); }},
       {"zero-height rect", [] { glRectf(-1, 0.5f, 1, 0.5f); }},
-      {"triangles, 2 vertices", [] { Draw(GL_TRIANGLES, {{-1, -1, 0, 1}, {1, -1, 0, 1}}); }},
-      {"strip, 2 vertices", [] { Draw(GL_TRIANGLE_STRIP, {{-1, -1, 0, 1}, {1, -1, 0, 1}}); }},
-      {"fan, 2 vertices", [] { Draw(GL_TRIANGLE_FAN, {{-1, -1, 0, 1}, {1, -1, 0, 1}}); }},
+      {"triangles, 2 vertices",
+       [] {
+         Draw(GL_TRIANGLES, {{-1, -1, 0, 1}, {1, -1, 0, 1}});
+       }},
+      {"strip, 2 vertices",
+       [] {
+         Draw(GL_TRIANGLE_STRIP, {{-1, -1, 0, 1}, {1, -1, 0, 1}});
+       }},
+      {"fan, 2 vertices",
+       [] {
+         Draw(GL_TRIANGLE_FAN, {{-1, -1, 0, 1}, {1, -1, 0, 1}});
+       }},
       {"quads, 3 vertices",
-       [] { Draw(GL_QUADS, {{-1, -1, 0, 1}, {1, -1, 0, 1}, {1, 1, 0, 1}}); }},
+       [] {
+         Draw(GL_QUADS, {{-1, -1, 0, 1}, {1, -1, 0, 1}, {1, 1, 0, 1}});
+       }},
       {"quad strip, 3 vertices",
-       [] { Draw(GL_QUAD_STRIP, {{-1, -1, 0, 1}, {1, -1, 0, 1}, {-1, 1, 0, 1}}); }},
-      {"polygon, 2 vertices", [] { Draw(GL_POLYGON, {{-1, -1, 0, 1}, {1, 1, 0, 1}}); }},
-      {"lines, 1 vertex", [] { Draw(GL_LINES, {{-1, -1, 0, 1}}); }},
-      {"line strip, 1 vertex", [] { Draw(GL_LINE_STRIP, {{-1, -1, 0, 1}}); }},
+       [] {
+         Draw(GL_QUAD_STRIP, {{-1, -1, 0, 1}, {1, -1, 0, 1}, {-1, 1, 0, 1}});
+       }},
+      {"polygon, 2 vertices",
+       [] {
+         Draw(GL_POLYGON, {{-1, -1, 0, 1}, {1, 1, 0, 1}});
+       }},
+      {"lines, 1 vertex",
+       [] {
+         Draw(GL_LINES, {{-1, -1, 0, 1}});
+       }},
+      {"line strip, 1 vertex",
+       [] {
+         Draw(GL_LINE_STRIP, {{-1, -1, 0, 1}});
+       }},
       {"no vertices", [] { Draw(GL_TRIANGLES, {}); }},
-      {"all behind the near plane", [] { Draw(GL_TRIANGLES, {{-1, -1, -2, 1}, {1, -1, -2, 1},
-                                                             {0, 1, -2, 1}}); }},
-      {"all outside the right plane", [] { Draw(GL_TRIANGLES, {{1.5f, -1, 0, 1}, {3, -1, 0, 1},
-                                                               {2, 1, 0, 1}}); }},
+      {"all behind the near plane",
+       [] {
+         Draw(GL_TRIANGLES, {{-1, -1, -2, 1}, {1, -1, -2, 1}, {0, 1, -2, 1}});
+       }},
+      {"all outside the right plane",
+       [] {
+         Draw(GL_TRIANGLES, {{1.5f, -1, 0, 1}, {3, -1, 0, 1}, {2, 1, 0, 1}});
+       }},
   };
   for (const auto& [name, draw] : draws) {
     SCOPED_TRACE(name);
@@ -781,6 +875,7 @@ TEST_F(OSMesaBadInput, ViewportLargerThanOrOffTheBuffer) {
   glViewport(-1000, -1000, 3000, 3000);
   glColor3f(1, 1, 1);
   glRectf(-1, -1, 1, 1);
+  glFinish();
   EXPECT_TRUE(buf_.GuardsIntact());
   EXPECT_EQ(buf_.pixel(0, 0), (Rgba{255, 255, 255, 255}));
   EXPECT_EQ(buf_.pixel(31, 31), (Rgba{255, 255, 255, 255}));
@@ -802,6 +897,7 @@ TEST_F(OSMesaBadInput, ViewportLargerThanOrOffTheBuffer) {
     Draw(GL_TRIANGLES, {{-1, -1, 0.5f, 1}, {1, -1, 0, 1}, {0, 1, -0.5f, 1}});
     Draw(GL_LINES, {{-1, -1, 0, 1}, {1, 1, 0, 1}});
     Draw(GL_POINTS, {{0, 0, 0, 1}, {-1, -1, 0, 1}, {1, 1, 0, 1}});
+    glFinish();
     EXPECT_TRUE(buf_.GuardsIntact());
   }
   // Off the buffer entirely: nothing at all is written.
