@@ -14,3 +14,9 @@ target_link_libraries(utahgl_tests PRIVATE utahgl_objects GTest::gtest_main glm:
 gtest_discover_tests(utahgl_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)
+
+# Programs built against Mesa load the sanitizer-free Mesa runtime first, so the
+# drop-in check runs only in the plain build.
+if(NOT UTAHGL_SANITIZE AND TARGET PkgConfig::OSMESA)
+  add_subdirectory(dropin)
+endif()

@@ -3,6 +3,7 @@
 // the depth test and the writemasks become lane masks, so a pixel costs no
 // branch and no call.
 #include <array>
+#include <type_traits>
 #include <utility>
 
 #include "fragment/fragment.h"
@@ -71,8 +72,12 @@ struct Span {
 }
 
 // §4.1.6: the comparison the depth function names, incoming against stored.
-template <GLenum kFunc>
-[[gnu::always_inline]] inline U32x4 depth_passes(U32x4 incoming, U32x4 stored) {
+// Values of up to 24 bits compare as signed lanes, which SSE2 has.
+template <GLenum kFunc, bool kWide>
+[[gnu::always_inline]] inline U32x4 depth_passes(U32x4 incoming_bits, U32x4 stored_bits) {
+  using Lane = std::conditional_t<kWide, U32x4, I32x4>;
+  const Lane incoming = reinterpret_cast<Lane>(incoming_bits);
+  const Lane stored = reinterpret_cast<Lane>(stored_bits);
   if constexpr (kFunc == GL_NEVER) return U32x4{};
   if constexpr (kFunc == GL_LESS) return mask_of(incoming < stored);
   if constexpr (kFunc == GL_EQUAL) return mask_of(incoming == stored);
@@ -84,15 +89,17 @@ template <GLenum kFunc>
 }
 
 // §2.11.1 window z to the buffer's fixed point, then §4.1.6 the depth test
-// and the depth writemask; returns the lanes that pass.
-template <GLenum kFunc, bool kDepthWrite>
+// and the depth writemask; returns the lanes that pass. Window z carries 24
+// significant bits (a float), which 32-bit (wide) buffers replicate into
+// their low byte.
+template <GLenum kFunc, bool kDepthWrite, bool kWide>
 [[gnu::always_inline]] inline U32x4 depth_test(const Target& t, const BlockPlane& z, const Span& s,
                                                U32x4 live) {
   U32x4 incoming = round_to_uint(clamp01(z.at(s.row, s.half)) * t.depth_scale);
-  incoming = (incoming << t.depth_shift) | (incoming >> (24 - t.depth_shift));
+  if constexpr (kWide) incoming = (incoming << 8) | (incoming >> 16);
   uint32_t* depth = t.depth + static_cast<ptrdiff_t>(s.y) * t.width + s.x;
   const U32x4 stored = load_lanes(depth, s);
-  live &= depth_passes<kFunc>(incoming, stored);
+  live &= depth_passes<kFunc, kWide>(incoming, stored);
   if constexpr (kDepthWrite) store_lanes(depth, s, select(live, incoming, stored));
   return live;
 }
@@ -148,7 +155,7 @@ template <ColorFormat kFormat>
 
 // Depth first, over the whole block, then colour for the pixels that passed:
 // a block hidden behind the depth buffer never sets up its colour.
-template <GLenum kFunc, bool kDepthWrite, int kColor>
+template <GLenum kFunc, bool kDepthWrite, bool kWide, int kColor>
 void shade_block(const Target& target, const Attributes& a, int x, int y, uint64_t mask) {
   const Target t = target;  // a copy, which stores into the buffers cannot alias
   if constexpr (kFunc != kNoDepthTest) {
@@ -158,8 +165,8 @@ void shade_block(const Target& target, const Attributes& a, int x, int y, uint64
       for (int half = 0; half < 2; ++half) {
         const uint32_t bits = span_bits(mask, row, half);
         if (bits == 0) continue;
-        const U32x4 live =
-            depth_test<kFunc, kDepthWrite>(t, z, span(t, x, y, row, half, bits), lane_mask(bits));
+        const U32x4 live = depth_test<kFunc, kDepthWrite, kWide>(
+            t, z, span(t, x, y, row, half, bits), lane_mask(bits));
         passed |= uint64_t{bits_of(live)} << (row * kBlockSize + half * kLanes);
       }
     }
@@ -179,27 +186,26 @@ void shade_block(const Target& target, const Attributes& a, int x, int y, uint64
   }
 }
 
-// Paths indexed by depth mode (0: no test, 1 + func - GL_NEVER), depth
-// writemask, colour variant (format or kNoColor).
-constexpr int kDepthModes = 9;
+// The paths, indexed by depth variant and colour variant (a format, or kNoColor).
+// Depth variant 0 has no test; 1 + ((func - GL_NEVER) * 2 + write) * 2 + wide the others.
+constexpr int kDepthVariants = 1 + 8 * 2 * 2;
 constexpr int kColorVariants = kColorFormatCount + 1;
-constexpr int kPathCount = kDepthModes * 2 * kColorVariants;
+constexpr int kPathCount = kDepthVariants * kColorVariants;
 
-constexpr GLenum depth_mode_func(int mode) {
-  return mode == 0 ? kNoDepthTest : GL_NEVER + static_cast<GLenum>(mode - 1);
-}
-
-template <size_t I>
-constexpr BlockFn path_at() {
-  constexpr int mode = I / (2 * kColorVariants);
-  constexpr bool write = (I / kColorVariants) % 2 == 1;
-  constexpr int color = I % kColorVariants;
-  return &shade_block < depth_mode_func(mode), write && mode != 0, color > ;
+template <int kDepth, int kColor>
+constexpr BlockFn path() {
+  if constexpr (kDepth == 0) {
+    return &shade_block<kNoDepthTest, false, false, kColor>;
+  } else {
+    constexpr int v = kDepth - 1;
+    constexpr GLenum kFunc = GL_NEVER + v / 4;
+    return &shade_block<kFunc, (v / 2) % 2 == 1, v % 2 == 1, kColor>;
+  }
 }
 
 template <size_t... I>
 constexpr std::array<BlockFn, kPathCount> make_paths(std::index_sequence<I...>) {
-  return {path_at<I>()...};
+  return {path<I / kColorVariants, I % kColorVariants>()...};
 }
 
 constexpr std::array<BlockFn, kPathCount> kPaths =
@@ -208,10 +214,16 @@ constexpr std::array<BlockFn, kPathCount> kPaths =
 }  // namespace
 
 BlockFn select_path(const PathKey& key) {
-  const int mode = key.depth_test ? 1 + static_cast<int>(key.depth_func - GL_NEVER) : 0;
-  const int write = key.depth_test && key.depth_write ? 1 : 0;
+  int depth = 0;
+  if (key.depth_test) {
+    // api/ validates the function; anything else still indexes the table safely.
+    const int func = key.depth_func >= GL_NEVER && key.depth_func <= GL_ALWAYS
+                         ? static_cast<int>(key.depth_func - GL_NEVER)
+                         : static_cast<int>(GL_ALWAYS - GL_NEVER);
+    depth = 1 + (func * 2 + (key.depth_write ? 1 : 0)) * 2 + (key.depth_wide ? 1 : 0);
+  }
   const int color = key.color_write ? static_cast<int>(key.format) : kNoColor;
-  return kPaths[(mode * 2 + write) * kColorVariants + color];
+  return kPaths[depth * kColorVariants + color];
 }
 
 }  // namespace utahgl::fragment

@@ -22,10 +22,17 @@ using U32x4 = uint32_t __attribute__((vector_size(16)));
   return reinterpret_cast<U32x4>(comparison);
 }
 
-// Lanes whose bit is set in the low four bits of bits.
-[[gnu::always_inline]] inline U32x4 lane_mask(uint32_t bits) {
-  return mask_of((U32x4{1, 2, 4, 8} & bits) != 0u);
+constexpr U32x4 lanes_of(uint32_t b) {
+  return U32x4{0u - (b & 1), 0u - ((b >> 1) & 1), 0u - ((b >> 2) & 1), 0u - ((b >> 3) & 1)};
 }
+
+inline constexpr U32x4 kLaneMasks[16] = {lanes_of(0),  lanes_of(1),  lanes_of(2),  lanes_of(3),
+                                         lanes_of(4),  lanes_of(5),  lanes_of(6),  lanes_of(7),
+                                         lanes_of(8),  lanes_of(9),  lanes_of(10), lanes_of(11),
+                                         lanes_of(12), lanes_of(13), lanes_of(14), lanes_of(15)};
+
+// Lanes whose bit is set in bits (four bits).
+[[gnu::always_inline]] inline U32x4 lane_mask(uint32_t bits) { return kLaneMasks[bits]; }
 
 [[gnu::always_inline]] inline U32x4 select(U32x4 mask, U32x4 if_set, U32x4 if_clear) {
   return (if_set & mask) | (if_clear & ~mask);

@@ -7,8 +7,14 @@ namespace utahgl::raster {
 bool snap(const DrawState& ds, float x, float y, FixedPoint* out) {
   // The negated test also rejects NaN.
   if (!(std::fabs(x) <= kMaxCoordinate && std::fabs(y) <= kMaxCoordinate)) return false;
-  out->x = std::lrint(x * static_cast<float>(kSubpixelOne)) + ds.subpixel_shift_x;
-  out->y = std::lrint(y * static_cast<float>(kSubpixelOne)) + ds.subpixel_shift_y;
+  // llvmpipe snaps in its top-down frame with pixel centres moved onto
+  // integers, (x - 0.5, height - y - 0.5), computed in float: doing the same
+  // reproduces its rounding, then the result is mirrored back.
+  const float height = static_cast<float>(ds.framebuffer_height);
+  const int64_t x_top_down = std::lrint((x - 0.5f) * static_cast<float>(kSubpixelOne));
+  const int64_t y_top_down = std::lrint((height - y - 0.5f) * static_cast<float>(kSubpixelOne));
+  out->x = x_top_down + kHalfPixel + ds.subpixel_shift_x;
+  out->y = kSubpixelOne * ds.framebuffer_height - kHalfPixel - y_top_down + ds.subpixel_shift_y;
   return true;
 }
 

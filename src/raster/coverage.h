@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 
 #include "fragment/fragment.h"
+#include "fragment/lanes.h"
 #include "raster/draw_state.h"
 #include "state/limits.h"
 
@@ -24,8 +26,9 @@ struct FixedPoint {
   int64_t x = 0, y = 0;
 };
 
-// Snaps to the sub-pixel grid rounding to nearest, ties to even, as llvmpipe
-// does, then adds the test shift. False for NaN, infinity and out-of-range input.
+// Snaps to the sub-pixel grid rounding to nearest, ties to even, exactly as
+// llvmpipe does, then adds the test shift. False for NaN, infinity and
+// out-of-range input.
 bool snap(const DrawState& ds, float x, float y, FixedPoint* out);
 
 // Rounds to nearest, halves away from zero, in float as llvmpipe's util_iround.
@@ -62,16 +65,35 @@ inline uint64_t box_mask(const PixelRect& box, int bx, int by) {
   return (columns * 0x0101010101010101ull) & rows;
 }
 
-// Per-pixel coverage of a block that straddles an edge; c holds the edge
-// values at its lower-left pixel.
-template <size_t N>
-uint64_t block_coverage(const std::array<EdgePlane, N>& edges, const std::array<int64_t, N>& c) {
+// Across a block an edge straddles (and one row past it, where the stepping
+// ends) its values stay within 22 (|dcdx| + |dcdy|) of zero; below this bound
+// on |dcdx| + |dcdy| they fit 32-bit lanes.
+inline constexpr int64_t kMaxLaneStep = int64_t{1} << 26;
+
+inline bool fits_lanes(const EdgePlane& e) {
+  return std::abs(e.dcdx) + std::abs(e.dcdy) <= kMaxLaneStep;
+}
+
+// Pixels of the block inside one edge it straddles; c is the edge's value at
+// the block's lower-left pixel. Four pixels at a time when the values fit.
+inline uint64_t edge_coverage(const EdgePlane& e, int64_t c, bool lanes) {
   uint64_t mask = 0;
+  if (lanes) {
+    using fragment::I32x4;
+    const int32_t dx = static_cast<int32_t>(e.dcdx), dy = static_cast<int32_t>(e.dcdy);
+    I32x4 left = static_cast<int32_t>(c) + I32x4{0, 1, 2, 3} * dx;
+    I32x4 right = left + 4 * dx;
+    for (int j = 0; j < kBlock; ++j, left += dy, right += dy) {
+      const uint32_t outside = fragment::bits_of(reinterpret_cast<fragment::U32x4>(left)) |
+                               fragment::bits_of(reinterpret_cast<fragment::U32x4>(right)) << 4;
+      mask |= uint64_t{~outside & 0xffu} << (kBlock * j);
+    }
+    return mask;
+  }
   for (int j = 0; j < kBlock; ++j) {
     for (int i = 0; i < kBlock; ++i) {
-      int64_t signs = 0;
-      for (size_t k = 0; k < N; ++k) signs |= c[k] + edges[k].dcdx * i + edges[k].dcdy * j;
-      mask |= static_cast<uint64_t>(~signs >> 63 & 1) << (kBlock * j + i);
+      const int64_t v = c + e.dcdx * i + e.dcdy * j;
+      mask |= static_cast<uint64_t>(v >= 0) << (kBlock * j + i);
     }
   }
   return mask;
@@ -80,32 +102,33 @@ uint64_t block_coverage(const std::array<EdgePlane, N>& edges, const std::array<
 }  // namespace detail
 
 // Shades every pixel of box inside all edges, in aligned 8x8 blocks: blocks
-// wholly outside an edge are skipped, blocks wholly inside all need no
-// per-pixel test.
+// wholly outside an edge are skipped, and only the edges a block straddles
+// are tested per pixel.
 template <size_t N>
 void rasterize(const DrawState& ds, const std::array<EdgePlane, N>& edges, const PixelRect& box,
                const fragment::Attributes& attributes) {
   constexpr int kBlock = detail::kBlock;
   const int ox = box.x0 & ~(kBlock - 1), oy = box.y0 & ~(kBlock - 1);
-  std::array<int64_t, N> row_c, outer,
-      inner;  // outer / inner: largest / smallest offset in a block
+  // outer / inner: the largest / smallest offset from a block's lower-left pixel.
+  std::array<int64_t, N> row_c, outer, inner;
+  std::array<bool, N> lanes;
   for (size_t k = 0; k < N; ++k) {
     const EdgePlane& e = edges[k];
     row_c[k] = e.c + e.dcdx * ox + e.dcdy * oy;
     outer[k] = (kBlock - 1) * (std::max<int64_t>(e.dcdx, 0) + std::max<int64_t>(e.dcdy, 0));
     inner[k] = (kBlock - 1) * (std::min<int64_t>(e.dcdx, 0) + std::min<int64_t>(e.dcdy, 0));
+    lanes[k] = detail::fits_lanes(e);
   }
   for (int by = oy; by < box.y1; by += kBlock) {
     std::array<int64_t, N> c = row_c;
     for (int bx = ox; bx < box.x1; bx += kBlock) {
-      bool outside = false, inside = true;
-      for (size_t k = 0; k < N; ++k) {
-        outside |= c[k] + outer[k] < 0;
-        inside &= c[k] + inner[k] >= 0;
-      }
+      bool outside = false;
+      for (size_t k = 0; k < N; ++k) outside |= c[k] + outer[k] < 0;
       if (!outside) {
         uint64_t mask = detail::box_mask(box, bx, by);
-        if (!inside) mask &= detail::block_coverage(edges, c);
+        for (size_t k = 0; k < N && mask != 0; ++k) {
+          if (c[k] + inner[k] < 0) mask &= detail::edge_coverage(edges[k], c[k], lanes[k]);
+        }
         if (mask != 0) ds.shade(ds.target, attributes, bx, by, mask);
       }
       for (size_t k = 0; k < N; ++k) c[k] += edges[k].dcdx * kBlock;

@@ -22,13 +22,11 @@ void set_depth(const Context& ctx, Framebuffer& fb, fragment::Target* t, fragmen
   const size_t pixels = static_cast<size_t>(fb.width) * static_cast<size_t>(fb.height);
   if (!fb.has_depth() || fb.depth.data.size() < pixels) return;
   t->depth = fb.depth.data.data();
-  // Window z carries 24 significant bits (a float); 32-bit buffers replicate them.
-  const int bits = std::min(fb.depth.bits, 24);
-  t->depth_scale = static_cast<float>((1u << bits) - 1u);
-  t->depth_shift = std::max(fb.depth.bits - 24, 0);
+  t->depth_scale = static_cast<float>((1u << std::min(fb.depth.bits, 24)) - 1u);
   key->depth_test = ctx.depth.depth_test;
   key->depth_func = ctx.depth.depth_func;
   key->depth_write = ctx.depth.depth_writemask;
+  key->depth_wide = fb.depth.bits > 24;
 }
 
 DrawState build(const Context& ctx) {

@@ -24,7 +24,8 @@ struct Vertex {
 // context; it selects the specialised fragment path for the current state.
 struct DrawState;
 
-// Builds (or reuses, when nothing changed) the draw state for ctx.
+// Builds the draw state for ctx. The reference stays valid until the next
+// prepare() on the same thread; primitives drawn with it must not outlive it.
 const DrawState& prepare(Context& ctx);
 
 void triangle(const DrawState& ds, const Vertex& a, const Vertex& b, const Vertex& c);

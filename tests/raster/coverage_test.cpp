@@ -143,6 +143,18 @@ TEST_F(CoverageTest, FanAroundAPixelCentreDrawsNoPixelTwice) {
   EXPECT_EQ(counts_.count[32 * kSize + 32], 1);  // the shared centre belongs to one triangle
 }
 
+TEST_F(CoverageTest, HugeTrianglesSharingEdgesCoverEachPixelOnce) {
+  // Edges thousands of pixels long take the 64-bit path through straddled blocks.
+  constexpr int kSpokes = 11;
+  const Vertex centre = at(31.3f, 29.7f);
+  for (int k = 0; k < kSpokes; ++k) {
+    const float a0 = 2.0f * 3.14159265f * k / kSpokes, a1 = 2.0f * 3.14159265f * (k + 1) / kSpokes;
+    triangle(ds_, centre, at(6000 * std::cos(a0), 6000 * std::sin(a0)),
+             at(6000 * std::cos(a1), 6000 * std::sin(a1)));
+  }
+  for (int i = 0; i < kSize * kSize; ++i) ASSERT_EQ(counts_.count[i], 1) << i;
+}
+
 // Pixel sets measured on Mesa 22.3 llvmpipe (OSMesa, bottom-up buffer).
 TEST_F(CoverageTest, TriangleEdgesThroughCentresMatchLlvmpipe) {
   // Left and bottom edges are in, the hypotenuse (a right edge) is out.
