@@ -11,17 +11,17 @@
 namespace utahgl::api {
 
 // Commands issued with no current context are ignored, as in Mesa.
-#define UTAHGL_CONTEXT(ctx, ...)                       \
+#define UTAHGL_CONTEXT(ctx, ...)                        \
   ::utahgl::Context* ctx = ::utahgl::current_context(); \
   if (!ctx) return __VA_ARGS__
 
 // §2.6.3: anything but the vertex commands between Begin and End is
 // INVALID_OPERATION and has no other effect.
-#define UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx, ...)                  \
-  UTAHGL_CONTEXT(ctx, __VA_ARGS__);                                 \
-  if (ctx->begin_end.inside) {                                      \
-    ::utahgl::record_error(*ctx, GL_INVALID_OPERATION);             \
-    return __VA_ARGS__;                                             \
+#define UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx, ...)      \
+  UTAHGL_CONTEXT(ctx, __VA_ARGS__);                     \
+  if (ctx->begin_end.inside) {                          \
+    ::utahgl::record_error(*ctx, GL_INVALID_OPERATION); \
+    return __VA_ARGS__;                                 \
   }
 
 // Records `error` and returns true when `failed`; reads as a validation rule.

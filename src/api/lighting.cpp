@@ -37,8 +37,12 @@ void light(GLenum name, GLenum pname, const T* v) {
     case GL_SPECULAR: l->specular = as_color(v); break;
     // §2.14.2: position and direction go to eye coordinates now, with the
     // modelview in force at this call.
-    case GL_POSITION: l->position = mv * glm::vec4(plain(v[0]), plain(v[1]), plain(v[2]), plain(v[3])); break;
-    case GL_SPOT_DIRECTION: l->spot_direction = glm::mat3(mv) * glm::vec3(plain(v[0]), plain(v[1]), plain(v[2])); break;
+    case GL_POSITION:
+      l->position = mv * glm::vec4(plain(v[0]), plain(v[1]), plain(v[2]), plain(v[3]));
+      break;
+    case GL_SPOT_DIRECTION:
+      l->spot_direction = glm::mat3(mv) * glm::vec3(plain(v[0]), plain(v[1]), plain(v[2]));
+      break;
     case GL_SPOT_EXPONENT:
       if (reject(*ctx, !(s >= 0.0f && s <= 128.0f), GL_INVALID_VALUE)) return;
       l->spot_exponent = s;
@@ -254,9 +258,13 @@ UTAHGL_EXPORT void APIENTRY glLightModeliv(GLenum p, const GLint* v) { light_mod
 
 UTAHGL_EXPORT void APIENTRY glMaterialf(GLenum f, GLenum p, GLfloat v) { material_scalar(f, p, v); }
 UTAHGL_EXPORT void APIENTRY glMateriali(GLenum f, GLenum p, GLint v) { material_scalar(f, p, v); }
-UTAHGL_EXPORT void APIENTRY glMaterialfv(GLenum f, GLenum p, const GLfloat* v) { material(f, p, v); }
+UTAHGL_EXPORT void APIENTRY glMaterialfv(GLenum f, GLenum p, const GLfloat* v) {
+  material(f, p, v);
+}
 UTAHGL_EXPORT void APIENTRY glMaterialiv(GLenum f, GLenum p, const GLint* v) { material(f, p, v); }
-UTAHGL_EXPORT void APIENTRY glGetMaterialfv(GLenum f, GLenum p, GLfloat* v) { get_material(f, p, v); }
+UTAHGL_EXPORT void APIENTRY glGetMaterialfv(GLenum f, GLenum p, GLfloat* v) {
+  get_material(f, p, v);
+}
 UTAHGL_EXPORT void APIENTRY glGetMaterialiv(GLenum f, GLenum p, GLint* v) { get_material(f, p, v); }
 
 UTAHGL_EXPORT void APIENTRY glColorMaterial(GLenum face, GLenum mode) {

@@ -10,10 +10,19 @@ namespace {
 
 bool known_read_format(GLenum f) {
   switch (f) {
-    case GL_RGBA: case GL_RGB: case GL_BGRA: case GL_BGR: case GL_RED: case GL_GREEN:
-    case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE: case GL_LUMINANCE_ALPHA:
-    case GL_DEPTH_COMPONENT: case GL_STENCIL_INDEX: case GL_COLOR_INDEX:
-      return true;
+    case GL_RGBA:
+    case GL_RGB:
+    case GL_BGRA:
+    case GL_BGR:
+    case GL_RED:
+    case GL_GREEN:
+    case GL_BLUE:
+    case GL_ALPHA:
+    case GL_LUMINANCE:
+    case GL_LUMINANCE_ALPHA:
+    case GL_DEPTH_COMPONENT:
+    case GL_STENCIL_INDEX:
+    case GL_COLOR_INDEX: return true;
     default: return false;
   }
 }
@@ -21,9 +30,13 @@ bool known_read_format(GLenum f) {
 // The packed types of 1.2 are not implemented yet: INVALID_ENUM until they are.
 bool known_read_type(GLenum t) {
   switch (t) {
-    case GL_UNSIGNED_BYTE: case GL_BYTE: case GL_UNSIGNED_SHORT: case GL_SHORT:
-    case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT:
-      return true;
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE:
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT:
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT: return true;
     default: return false;
   }
 }
@@ -37,14 +50,22 @@ GLint* store_field(Context& ctx, GLenum pname, bool& is_bool) {
   PixelStoreState& p = is_unpack(pname) ? ctx.unpack : ctx.pack;
   is_bool = false;
   switch (pname) {
-    case GL_PACK_ROW_LENGTH: case GL_UNPACK_ROW_LENGTH: return &p.row_length;
-    case GL_PACK_SKIP_ROWS: case GL_UNPACK_SKIP_ROWS: return &p.skip_rows;
-    case GL_PACK_SKIP_PIXELS: case GL_UNPACK_SKIP_PIXELS: return &p.skip_pixels;
-    case GL_PACK_ALIGNMENT: case GL_UNPACK_ALIGNMENT: return &p.alignment;
-    case GL_PACK_IMAGE_HEIGHT: case GL_UNPACK_IMAGE_HEIGHT: return &p.image_height;
-    case GL_PACK_SKIP_IMAGES: case GL_UNPACK_SKIP_IMAGES: return &p.skip_images;
-    case GL_PACK_SWAP_BYTES: case GL_UNPACK_SWAP_BYTES:
-    case GL_PACK_LSB_FIRST: case GL_UNPACK_LSB_FIRST: is_bool = true; return nullptr;
+    case GL_PACK_ROW_LENGTH:
+    case GL_UNPACK_ROW_LENGTH: return &p.row_length;
+    case GL_PACK_SKIP_ROWS:
+    case GL_UNPACK_SKIP_ROWS: return &p.skip_rows;
+    case GL_PACK_SKIP_PIXELS:
+    case GL_UNPACK_SKIP_PIXELS: return &p.skip_pixels;
+    case GL_PACK_ALIGNMENT:
+    case GL_UNPACK_ALIGNMENT: return &p.alignment;
+    case GL_PACK_IMAGE_HEIGHT:
+    case GL_UNPACK_IMAGE_HEIGHT: return &p.image_height;
+    case GL_PACK_SKIP_IMAGES:
+    case GL_UNPACK_SKIP_IMAGES: return &p.skip_images;
+    case GL_PACK_SWAP_BYTES:
+    case GL_UNPACK_SWAP_BYTES:
+    case GL_PACK_LSB_FIRST:
+    case GL_UNPACK_LSB_FIRST: is_bool = true; return nullptr;
     default: return nullptr;
   }
 }

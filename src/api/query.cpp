@@ -37,9 +37,7 @@ struct Value {
   }
 };
 
-int depth_bits(const Context& c) {
-  return c.draw_framebuffer ? c.draw_framebuffer->depth.bits : 0;
-}
+int depth_bits(const Context& c) { return c.draw_framebuffer ? c.draw_framebuffer->depth.bits : 0; }
 
 int alpha_bits(const Context& c) {
   if (!c.draw_framebuffer) return 0;

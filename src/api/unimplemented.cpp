@@ -24,9 +24,9 @@ R unimplemented(bool first_param_is_enum) {
 
 #pragma GCC diagnostic ignored "-Wunused-parameter"
 
-#define UTAHGL_COMMAND(ret, name, params, args, first_param_is_enum)            \
+#define UTAHGL_COMMAND(ret, name, params, args, first_param_is_enum)                 \
   extern "C" __attribute__((weak, visibility("default"))) ret APIENTRY name params { \
-    return utahgl::api::unimplemented<ret>(first_param_is_enum);                   \
+    return utahgl::api::unimplemented<ret>(first_param_is_enum);                     \
   }
 #include "api/generated/gl_commands.inc"
 #undef UTAHGL_COMMAND

@@ -43,11 +43,11 @@ constexpr float plain(T c) {
 
 // Defines glNAME<N><suffix>(scalars) and glNAME<N><suffix>v(const T*), both
 // forwarding N components to sink<N>(const T*).
-#define UTAHGL_DEFINE_VARIANT(NAME, N, SUFFIX, T, SINK)                         \
-  UTAHGL_EXPORT void APIENTRY NAME##N##SUFFIX(UTAHGL_PARAMS_##N(T)) {           \
-    const T v[N] = {UTAHGL_ARGS_##N};                                           \
-    SINK<N>(v);                                                                 \
-  }                                                                             \
-  UTAHGL_EXPORT void APIENTRY NAME##N##SUFFIX##v(const T* v) {                 \
-    if (v) SINK<N>(v);                                                          \
+#define UTAHGL_DEFINE_VARIANT(NAME, N, SUFFIX, T, SINK)               \
+  UTAHGL_EXPORT void APIENTRY NAME##N##SUFFIX(UTAHGL_PARAMS_##N(T)) { \
+    const T v[N] = {UTAHGL_ARGS_##N};                                 \
+    SINK<N>(v);                                                       \
+  }                                                                   \
+  UTAHGL_EXPORT void APIENTRY NAME##N##SUFFIX##v(const T* v) {        \
+    if (v) SINK<N>(v);                                                \
   }

@@ -46,8 +46,7 @@ float attenuation(const PreparedLight& light, float d) {
 
 void light_face(const LightingState& lighting, const LightSetup& setup, Face face,
                 std::span<const glm::vec4> eye, std::span<const glm::vec3> normal,
-                std::span<const glm::vec4> color, const MaterialTrack& materials,
-                FaceColors& out) {
+                std::span<const glm::vec4> color, const MaterialTrack& materials, FaceColors& out) {
   const size_t n = normal.size();
   out.primary.resize(n);
   if (setup.separate_specular) out.secondary.resize(n);

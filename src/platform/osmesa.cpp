@@ -39,11 +39,10 @@ bool color_format(GLenum format, ColorFormat& out) {
 
 int bytes_per_pixel(GLenum format) { return format == OSMESA_RGB || format == OSMESA_BGR ? 3 : 4; }
 
-// Depth requests round up to the buffer sizes we keep, as Mesa's do.
+// Depth requests round to the buffer sizes Mesa's OSMesa gives: 16 or 24 bits.
 int depth_storage_bits(GLint requested) {
   if (requested <= 0) return 0;
-  if (requested <= 16) return 16;
-  return requested <= 24 ? 24 : 32;
+  return requested <= 16 ? 16 : 24;
 }
 
 // Test hook for the conformance runner: "dx,dy" in 1/256 pixel.
@@ -58,9 +57,8 @@ void read_debug_shift(Context& gl) {
 
 // Points the colour buffer at the caller's memory with the current layout.
 void layout_color(osmesa_context& c) {
-  const ptrdiff_t row_bytes =
-      static_cast<ptrdiff_t>(c.row_length > 0 ? c.row_length : c.fb.width) *
-      bytes_per_pixel(c.format);
+  const ptrdiff_t row_bytes = static_cast<ptrdiff_t>(c.row_length > 0 ? c.row_length : c.fb.width) *
+                              bytes_per_pixel(c.format);
   auto* base = static_cast<uint8_t*>(c.buffer);
   c.fb.color.origin = c.y_up ? base : base + (c.fb.height - 1) * row_bytes;
   c.fb.color.row_stride = c.y_up ? row_bytes : -row_bytes;
@@ -123,11 +121,11 @@ const std::unordered_map<std::string_view, OSMESAproc>& proc_table() {
 #undef UTAHGL_COMMAND
 #define UTAHGL_OSMESA(name) {#name, reinterpret_cast<OSMESAproc>(&name)},
       UTAHGL_OSMESA(OSMesaCreateContext) UTAHGL_OSMESA(OSMesaCreateContextExt)
-      UTAHGL_OSMESA(OSMesaCreateContextAttribs) UTAHGL_OSMESA(OSMesaDestroyContext)
-      UTAHGL_OSMESA(OSMesaMakeCurrent) UTAHGL_OSMESA(OSMesaGetCurrentContext)
-      UTAHGL_OSMESA(OSMesaPixelStore) UTAHGL_OSMESA(OSMesaGetIntegerv)
-      UTAHGL_OSMESA(OSMesaGetDepthBuffer) UTAHGL_OSMESA(OSMesaGetColorBuffer)
-      UTAHGL_OSMESA(OSMesaGetProcAddress) UTAHGL_OSMESA(OSMesaColorClamp)
+          UTAHGL_OSMESA(OSMesaCreateContextAttribs) UTAHGL_OSMESA(OSMesaDestroyContext)
+              UTAHGL_OSMESA(OSMesaMakeCurrent) UTAHGL_OSMESA(OSMesaGetCurrentContext)
+                  UTAHGL_OSMESA(OSMesaPixelStore) UTAHGL_OSMESA(OSMesaGetIntegerv)
+                      UTAHGL_OSMESA(OSMesaGetDepthBuffer) UTAHGL_OSMESA(OSMesaGetColorBuffer)
+                          UTAHGL_OSMESA(OSMesaGetProcAddress) UTAHGL_OSMESA(OSMesaColorClamp)
 #undef UTAHGL_OSMESA
   };
   return table;
@@ -145,8 +143,8 @@ UTAHGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesa
   return create(format, 16);  // Mesa's default: a 16-bit depth buffer
 }
 
-UTAHGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits,
-                                                              GLint, GLint, OSMesaContext) {
+UTAHGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint,
+                                                              GLint, OSMesaContext) {
   return create(format, depthBits);
 }
 

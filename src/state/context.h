@@ -110,7 +110,6 @@ struct PixelStoreState {
   GLint skip_images = 0;
 };
 
-
 // Table 6.25: hints.
 struct HintState {
   GLenum perspective_correction_hint = GL_DONT_CARE;

@@ -195,7 +195,8 @@ TEST(Lighting, TwoSidedBackUsesBackMaterialAndNegatedNormal) {
   const glm::vec3 normal(0, 0, -1);  // the front faces away from the light
   const glm::vec4 color(1.0f);
   std::array<FaceColors, 2> out;
-  light_vertices(s, prepare_lights(s), true, {&eye, 1}, {&normal, 1}, {&color, 1}, {s.material, {}}, out);
+  light_vertices(s, prepare_lights(s), true, {&eye, 1}, {&normal, 1}, {&color, 1}, {s.material, {}},
+                 out);
   expect_rgba(out[kFront].primary[0], {0, 0, 0, 0.25f});
   expect_rgba(out[kBack].primary[0], {0, 0.5f, 0, 0.75f});
 }
@@ -229,7 +230,8 @@ TEST(Lighting, ColorMaterialAmbientAndDiffuse) {
   const glm::vec3 normal(0, 0, 1);
   const glm::vec4 color(0.4f, 0.2f, 0.8f, 0.6f);
   std::array<FaceColors, 2> out;
-  light_vertices(s, prepare_lights(s), false, {&eye, 1}, {&normal, 1}, {&color, 1}, {s.material, {}}, out);
+  light_vertices(s, prepare_lights(s), false, {&eye, 1}, {&normal, 1}, {&color, 1},
+                 {s.material, {}}, out);
   // a_cm * a_cs + d_cm * d_cl = c * 0.5 + c * 0.5.
   expect_rgba(out[kFront].primary[0], color);
 }
@@ -266,7 +268,8 @@ TEST(Lighting, SumOfLightsAndClamping) {
   const glm::vec3 normal(0, 0, 1);
   const glm::vec4 color(1.0f);
   std::array<FaceColors, 2> out;
-  light_vertices(s, prepare_lights(s), false, {&eye, 1}, {&normal, 1}, {&color, 1}, {s.material, {}}, out);
+  light_vertices(s, prepare_lights(s), false, {&eye, 1}, {&normal, 1}, {&color, 1},
+                 {s.material, {}}, out);
   expect_rgba(out[kFront].primary[0], {1.0f, 0.3f, 0.6f, 1.0f});
 }
 
