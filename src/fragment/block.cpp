@@ -73,11 +73,10 @@ struct Span {
 
 // §4.1.6: the comparison the depth function names, incoming against stored.
 // Values of up to 24 bits compare as signed lanes, which SSE2 has.
-template <GLenum kFunc, bool kWide>
+template <GLenum kFunc>
 [[gnu::always_inline]] inline U32x4 depth_passes(U32x4 incoming_bits, U32x4 stored_bits) {
-  using Lane = std::conditional_t<kWide, U32x4, I32x4>;
-  const Lane incoming = reinterpret_cast<Lane>(incoming_bits);
-  const Lane stored = reinterpret_cast<Lane>(stored_bits);
+  const I32x4 incoming = reinterpret_cast<I32x4>(incoming_bits);
+  const I32x4 stored = reinterpret_cast<I32x4>(stored_bits);
   if constexpr (kFunc == GL_NEVER) return U32x4{};
   if constexpr (kFunc == GL_LESS) return mask_of(incoming < stored);
   if constexpr (kFunc == GL_EQUAL) return mask_of(incoming == stored);
@@ -89,17 +88,14 @@ template <GLenum kFunc, bool kWide>
 }
 
 // §2.11.1 window z to the buffer's fixed point, then §4.1.6 the depth test
-// and the depth writemask; returns the lanes that pass. Window z carries 24
-// significant bits (a float), which 32-bit (wide) buffers replicate into
-// their low byte.
-template <GLenum kFunc, bool kDepthWrite, bool kWide>
+// and the depth writemask; returns the lanes that pass.
+template <GLenum kFunc, bool kDepthWrite>
 [[gnu::always_inline]] inline U32x4 depth_test(const Target& t, const BlockPlane& z, const Span& s,
                                                U32x4 live) {
   U32x4 incoming = round_to_uint(clamp01(z.at(s.row, s.half)) * t.depth_scale);
-  if constexpr (kWide) incoming = (incoming << 8) | (incoming >> 16);
   uint32_t* depth = t.depth + static_cast<ptrdiff_t>(s.y) * t.width + s.x;
   const U32x4 stored = load_lanes(depth, s);
-  live &= depth_passes<kFunc, kWide>(incoming, stored);
+  live &= depth_passes<kFunc>(incoming, stored);
   if constexpr (kDepthWrite) store_lanes(depth, s, select(live, incoming, stored));
   return live;
 }
@@ -155,7 +151,7 @@ template <ColorFormat kFormat>
 
 // Depth first, over the whole block, then colour for the pixels that passed:
 // a block hidden behind the depth buffer never sets up its colour.
-template <GLenum kFunc, bool kDepthWrite, bool kWide, int kColor>
+template <GLenum kFunc, bool kDepthWrite, int kColor>
 void shade_block(const Target& target, const Attributes& a, int x, int y, uint64_t mask) {
   const Target t = target;  // a copy, which stores into the buffers cannot alias
   if constexpr (kFunc != kNoDepthTest) {
@@ -165,7 +161,7 @@ void shade_block(const Target& target, const Attributes& a, int x, int y, uint64
       for (int half = 0; half < 2; ++half) {
         const uint32_t bits = span_bits(mask, row, half);
         if (bits == 0) continue;
-        const U32x4 live = depth_test<kFunc, kDepthWrite, kWide>(
+        const U32x4 live = depth_test<kFunc, kDepthWrite>(
             t, z, span(t, x, y, row, half, bits), lane_mask(bits));
         passed |= uint64_t{bits_of(live)} << (row * kBlockSize + half * kLanes);
       }
@@ -187,19 +183,19 @@ void shade_block(const Target& target, const Attributes& a, int x, int y, uint64
 }
 
 // The paths, indexed by depth variant and colour variant (a format, or kNoColor).
-// Depth variant 0 has no test; 1 + ((func - GL_NEVER) * 2 + write) * 2 + wide the others.
-constexpr int kDepthVariants = 1 + 8 * 2 * 2;
+// Depth variant 0 has no test; 1 + (func - GL_NEVER) * 2 + write the others.
+constexpr int kDepthVariants = 1 + 8 * 2;
 constexpr int kColorVariants = kColorFormatCount + 1;
 constexpr int kPathCount = kDepthVariants * kColorVariants;
 
 template <int kDepth, int kColor>
 constexpr BlockFn path() {
   if constexpr (kDepth == 0) {
-    return &shade_block<kNoDepthTest, false, false, kColor>;
+    return &shade_block<kNoDepthTest, false, kColor>;
   } else {
     constexpr int v = kDepth - 1;
-    constexpr GLenum kFunc = GL_NEVER + v / 4;
-    return &shade_block<kFunc, (v / 2) % 2 == 1, v % 2 == 1, kColor>;
+    constexpr GLenum kFunc = GL_NEVER + v / 2;
+    return &shade_block<kFunc, v % 2 == 1, kColor>;
   }
 }
 
@@ -220,7 +216,7 @@ BlockFn select_path(const PathKey& key) {
     const int func = key.depth_func >= GL_NEVER && key.depth_func <= GL_ALWAYS
                          ? static_cast<int>(key.depth_func - GL_NEVER)
                          : static_cast<int>(GL_ALWAYS - GL_NEVER);
-    depth = 1 + (func * 2 + (key.depth_write ? 1 : 0)) * 2 + (key.depth_wide ? 1 : 0);
+    depth = 1 + func * 2 + (key.depth_write ? 1 : 0);
   }
   const int color = key.color_write ? static_cast<int>(key.format) : kNoColor;
   return kPaths[depth * kColorVariants + color];

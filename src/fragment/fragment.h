@@ -43,7 +43,7 @@ struct Target {
   ptrdiff_t color_stride = 0;
   uint32_t color_mask = 0;    // bytes of a pixel word the colour writemask passes (§4.2.2)
   uint32_t* depth = nullptr;  // pixel (0, 0); rows are width values apart
-  float depth_scale = 0.0f;   // 2^min(bits, 24) - 1 (§2.11.1)
+  float depth_scale = 0.0f;   // 2^bits - 1 (§2.11.1)
 };
 
 // Shades the block whose lower-left pixel is (x, y); bit 8j + i of mask covers
@@ -56,7 +56,6 @@ struct PathKey {
   bool depth_test = false;  // enabled and a depth buffer exists (§4.1.6)
   GLenum depth_func = GL_LESS;
   bool depth_write = false;
-  bool depth_wide = false;  // a 32-bit depth buffer
   bool color_write = true;  // some channel of the colour writemask is set
   ColorFormat format = ColorFormat::kRGBA8;
 };

@@ -20,9 +20,9 @@ struct ColorBuffer {
 };
 
 struct DepthBuffer {
-  int bits = 0;                // 0 (none), 16, 24 or 32
+  int bits = 0;                // 0 (none), 16 or 24
   std::vector<uint32_t> data;  // width * height values, row 0 at the bottom
-  uint32_t max_value() const { return bits >= 32 ? 0xffffffffu : (1u << bits) - 1u; }
+  uint32_t max_value() const { return (1u << bits) - 1u; }
 };
 
 struct Framebuffer {

@@ -22,11 +22,10 @@ void set_depth(const Context& ctx, Framebuffer& fb, fragment::Target* t, fragmen
   const size_t pixels = static_cast<size_t>(fb.width) * static_cast<size_t>(fb.height);
   if (!fb.has_depth() || fb.depth.data.size() < pixels) return;
   t->depth = fb.depth.data.data();
-  t->depth_scale = static_cast<float>((1u << std::min(fb.depth.bits, 24)) - 1u);
+  t->depth_scale = static_cast<float>(fb.depth.max_value());
   key->depth_test = ctx.depth.depth_test;
   key->depth_func = ctx.depth.depth_func;
   key->depth_write = ctx.depth.depth_writemask;
-  key->depth_wide = fb.depth.bits > 24;
 }
 
 DrawState build(const Context& ctx) {

@@ -160,18 +160,17 @@ TEST_F(OSMesa, CreateContextAttribsRejectsWhatItCannotMake) {
   EXPECT_EQ(OSMesaCreateContextAttribs(bad_format, nullptr), nullptr);
 }
 
-// The depth buffer asked for is the one GL reports (§6.1.2 DEPTH_BITS).
+// The depth buffer asked for is the one GL reports (§6.1.2 DEPTH_BITS):
+// requests round to 16 or 24 bits, as Mesa's OSMesa gives them.
 TEST_F(OSMesa, DepthBitsAsRequested) {
   GuardedBuffer& buf = NewBuffer(4, 4, 4);
-  for (int bits : {0, 16, 24}) {
-    SCOPED_TRACE(bits);
-    OSMesaContext c = Create(OSMESA_RGBA, bits);
+  const std::pair<int, int> cases[] = {{0, 0}, {1, 16}, {16, 16}, {17, 24}, {24, 24}, {32, 24}};
+  for (const auto& [requested, given] : cases) {
+    SCOPED_TRACE(requested);
+    OSMesaContext c = Create(OSMESA_RGBA, requested);
     ASSERT_NE(c, nullptr);
     ASSERT_EQ(OSMesaMakeCurrent(c, buf.data(), GL_UNSIGNED_BYTE, 4, 4), GL_TRUE);
-    if (bits == 0)
-      EXPECT_EQ(GetInt(GL_DEPTH_BITS), 0);
-    else
-      EXPECT_GE(GetInt(GL_DEPTH_BITS), bits);
+    EXPECT_EQ(GetInt(GL_DEPTH_BITS), given);
   }
 }
 

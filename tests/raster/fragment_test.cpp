@@ -130,8 +130,8 @@ TEST(FragmentTest, DepthConvertsToEachBufferPrecision) {
     float z;
     uint32_t expected;
   };
-  const Case cases[] = {{16, 0.5f, 32768}, {16, 1.0f, 0xffff},     {24, 0.5f, 0x800000},
-                        {24, 0.0f, 0},     {32, 0.5f, 0x80000080}, {32, 1.0f, 0xffffffff}};
+  const Case cases[] = {
+      {16, 0.5f, 32768}, {16, 1.0f, 0xffff}, {24, 0.5f, 0x800000}, {24, 0.0f, 0}};
   for (const Case& c : cases) {
     TestFramebuffer t(8, 8, ColorFormat::kRGBA8, c.bits);
     t.ctx.depth.depth_test = true;
