@@ -15,6 +15,7 @@ option(UTAHGL_CONFORMANCE "Build the conformance suite (needs Mesa's libOSMesa)"
 option(UTAHGL_TESTS "Build the unit tests (GoogleTest)" ON)
 option(UTAHGL_BENCH "Build the benchmarks (Google Benchmark, Mesa's libOSMesa)" ON)
 
+include(GNUInstallDirs)
 include(CMakeLists.d/warnings.cmake)
 include(CMakeLists.d/sanitizers.cmake)
 include(CMakeLists.d/dependencies.cmake)

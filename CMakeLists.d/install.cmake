@@ -1,5 +1,4 @@
 # cmake --install: library, headers, pkg-config file, CMake package config.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 install(TARGETS utahgl EXPORT utahglTargets

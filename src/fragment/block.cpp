@@ -3,6 +3,7 @@
 // the depth test and the writemasks become lane masks, so a pixel costs no
 // branch and no call.
 #include <array>
+#include <cstring>
 #include <type_traits>
 #include <utility>
 
@@ -13,7 +14,8 @@
 namespace utahgl::fragment {
 namespace {
 
-constexpr int kNoColor = kColorFormatCount;  // colour index of the paths that write no colour
+// Colour variants: format + kColorFormatCount * colour sum, or kNoColor.
+constexpr int kNoColor = 2 * kColorFormatCount;  // the paths that write no colour
 constexpr GLenum kNoDepthTest = 0;
 
 // An attribute over the block: lanes hold columns 0-3 and 4-7 of row 0; a row
@@ -35,14 +37,30 @@ struct BlockPlane {
   }
 };
 
+// §3.9: the secondary colour's planes, present only on the colour-sum paths.
+struct SecondaryPlanes {
+  std::array<BlockPlane, 3> over_w;
+
+  SecondaryPlanes(const Attributes& a, int x, int y)
+      : over_w{BlockPlane(a.secondary_over_w[0], x, y), BlockPlane(a.secondary_over_w[1], x, y),
+               BlockPlane(a.secondary_over_w[2], x, y)} {}
+};
+
+struct NoSecondary {
+  NoSecondary(const Attributes&, int, int) {}
+};
+
+template <bool kColorSum>
 struct ColorPlanes {
   BlockPlane inv_w;
   std::array<BlockPlane, 4> color_over_w;
+  [[no_unique_address]] std::conditional_t<kColorSum, SecondaryPlanes, NoSecondary> secondary;
 
   ColorPlanes(const Attributes& a, int x, int y)
       : inv_w(a.inv_w, x, y),
         color_over_w{BlockPlane(a.color_over_w[0], x, y), BlockPlane(a.color_over_w[1], x, y),
-                     BlockPlane(a.color_over_w[2], x, y), BlockPlane(a.color_over_w[3], x, y)} {}
+                     BlockPlane(a.color_over_w[2], x, y), BlockPlane(a.color_over_w[3], x, y)},
+        secondary(a, x, y) {}
 };
 
 // Four consecutive pixels of one row: where they are and which are covered.
@@ -102,13 +120,18 @@ template <GLenum kFunc, bool kDepthWrite>
 
 // §3.5.1 perspective-correct colour, converted to 8 bits (ties to even, as
 // llvmpipe; adding 1.5 * 2^23 leaves the rounded value in the low mantissa
-// bits) and packed in the buffer's byte order.
-template <ColorFormat kFormat>
-[[gnu::always_inline]] inline U32x4 color_words(const ColorPlanes& p, const Span& s) {
+// bits) and packed in the buffer's byte order. §3.9: with the colour sum the
+// secondary RGB is added per fragment, then the sum is clamped.
+template <ColorFormat kFormat, bool kColorSum>
+[[gnu::always_inline]] inline U32x4 color_words(const ColorPlanes<kColorSum>& p, const Span& s) {
   const F32x4 w = 1.0f / p.inv_w.at(s.row, s.half);
   U32x4 c[4];
   for (int k = 0; k < 4; ++k) {
-    const F32x4 v = clamp01(p.color_over_w[k].at(s.row, s.half) * w) * 255.0f + 12582912.0f;
+    F32x4 v = p.color_over_w[k].at(s.row, s.half) * w;
+    if constexpr (kColorSum) {
+      if (k < 3) v += p.secondary.over_w[k].at(s.row, s.half) * w;
+    }
+    v = clamp01(v) * 255.0f + 12582912.0f;
     c[k] = reinterpret_cast<U32x4>(v) & 0xffu;
   }
   constexpr FormatLayout l = layout(kFormat);
@@ -119,9 +142,9 @@ template <ColorFormat kFormat>
 
 // §4.2.2: the colour writemask and the surviving lanes select, per byte, the
 // new value or the old one.
-template <ColorFormat kFormat>
-[[gnu::always_inline]] inline void write_color(const Target& t, const ColorPlanes& p, const Span& s,
-                                               U32x4 live) {
+template <ColorFormat kFormat, bool kColorSum>
+[[gnu::always_inline]] inline void write_color(const Target& t, const ColorPlanes<kColorSum>& p,
+                                               const Span& s, U32x4 live) {
   const U32x4 words = color_words<kFormat>(p, s);
   constexpr int kBytes = layout(kFormat).bytes;
   uint8_t* dst = t.color + static_cast<ptrdiff_t>(s.y) * t.color_stride + s.x * kBytes;
@@ -170,22 +193,24 @@ void shade_block(const Target& target, const Attributes& a, int x, int y, uint64
   }
   if constexpr (kColor != kNoColor) {
     if (mask == 0) return;
-    const ColorPlanes color(a, x, y);
+    constexpr bool kColorSum = kColor >= kColorFormatCount;
+    const ColorPlanes<kColorSum> color(a, x, y);
     for (int row = 0; row < kBlockSize; ++row) {
       for (int half = 0; half < 2; ++half) {
         const uint32_t bits = span_bits(mask, row, half);
         if (bits == 0) continue;
-        write_color<static_cast<ColorFormat>(kColor)>(t, color, span(t, x, y, row, half, bits),
+        write_color<static_cast<ColorFormat>(kColor % kColorFormatCount)>(
+            t, color, span(t, x, y, row, half, bits),
                                                       lane_mask(bits));
       }
     }
   }
 }
 
-// The paths, indexed by depth variant and colour variant (a format, or kNoColor).
+// The paths, indexed by depth variant and colour variant.
 // Depth variant 0 has no test; 1 + (func - GL_NEVER) * 2 + write the others.
 constexpr int kDepthVariants = 1 + 8 * 2;
-constexpr int kColorVariants = kColorFormatCount + 1;
+constexpr int kColorVariants = kNoColor + 1;
 constexpr int kPathCount = kDepthVariants * kColorVariants;
 
 template <int kDepth, int kColor>
@@ -218,7 +243,9 @@ BlockFn select_path(const PathKey& key) {
                          : static_cast<int>(GL_ALWAYS - GL_NEVER);
     depth = 1 + func * 2 + (key.depth_write ? 1 : 0);
   }
-  const int color = key.color_write ? static_cast<int>(key.format) : kNoColor;
+  const int color = key.color_write ? static_cast<int>(key.format) +
+                                          (key.color_sum ? kColorFormatCount : 0)
+                                    : kNoColor;
   return kPaths[depth * kColorVariants + color];
 }
 

@@ -33,6 +33,7 @@ struct Attributes {
   Plane z;
   Plane inv_w;
   std::array<Plane, 4> color_over_w;
+  std::array<Plane, 3> secondary_over_w;  // §3.9: RGB of the secondary colour
   std::array<Plane, 4> texture_over_w;
 };
 
@@ -57,6 +58,7 @@ struct PathKey {
   GLenum depth_func = GL_LESS;
   bool depth_write = false;
   bool color_write = true;  // some channel of the colour writemask is set
+  bool color_sum = false;   // §3.9: the secondary colour is added per fragment
   ColorFormat format = ColorFormat::kRGBA8;
 };
 

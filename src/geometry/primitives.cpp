@@ -17,9 +17,8 @@ raster::Vertex raster_vertex(const glm::vec4& window, const glm::vec4& primary,
   r.y = window.y;
   r.z = window.z;
   r.inv_w = window.w;
-  // §3.9: raster::Vertex has one colour, so the colour sum is taken per vertex; it
-  // matches the per-fragment sum unless the sum saturates inside the primitive.
-  r.color = color_sum(primary, secondary);
+  r.color = primary;
+  r.secondary_color = secondary;
   r.texture_coords = texture_coords;
   return r;
 }

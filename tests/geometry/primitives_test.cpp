@@ -165,7 +165,7 @@ TEST(Primitives, TwoSidedLightingPicksTheBackColorsForBackFaces) {
   EXPECT_EQ(one.fans[0][0].color, glm::vec4(0, 0, 0, 1));
 }
 
-TEST(Primitives, SeparateSpecularIsAddedBackByTheColorSum) {
+TEST(Primitives, SeparateSpecularStaysApartForTheColorSum) {
   Context ctx = make_context();
   LightingState& l = ctx.lighting;
   l.lighting = true;
@@ -181,8 +181,10 @@ TEST(Primitives, SeparateSpecularIsAddedBackByTheColorSum) {
     add(b, p);
   const Drawn d = triangles(ctx, GL_TRIANGLES, b);
   ASSERT_EQ(d.fans.size(), 1u);
-  // n = h: full highlight; 0.5 + 0.75 clamps to 1; the alpha is the diffuse one.
-  EXPECT_EQ(d.fans[0][0].color, glm::vec4(1.0f, 0.75f, 0.25f, 0.5f));
+  // n = h: full highlight in the secondary colour, whose alpha is 0; the
+  // primary's alpha is the diffuse one. Raster adds them per fragment (§3.9).
+  EXPECT_EQ(d.fans[0][0].color, glm::vec4(0.5f, 0.25f, 0.0f, 0.5f));
+  EXPECT_EQ(d.fans[0][0].secondary_color, glm::vec4(0.75f, 0.5f, 0.25f, 0.0f));
 }
 
 TEST(Primitives, UnlitColorsAreClamped) {

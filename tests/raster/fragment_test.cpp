@@ -57,6 +57,25 @@ TEST(FragmentTest, DepthFunctionsCompareIncomingWithStored) {
   }
 }
 
+// §3.9: the colour sum is taken per fragment and then clamped, so it differs
+// from a per-vertex sum where the sum saturates at a vertex: halfway between a
+// vertex with primary = secondary = 1 and one with both 0, the sum is 1.
+TEST(FragmentTest, ColorSumIsPerFragment) {
+  TestFramebuffer t(64, 8);
+  t.ctx.lighting.lighting = true;
+  t.ctx.lighting.light_model_color_control = GL_SEPARATE_SPECULAR_COLOR;
+  raster::Vertex lit[4] = {vertex(0, 0), vertex(64, 0), vertex(64, 8), vertex(0, 8)};
+  for (int i : {0, 3}) lit[i].color = glm::vec4(1, 1, 1, 0.5f);
+  for (int i : {1, 2}) lit[i].color = glm::vec4(0, 0, 0, 0.5f);
+  for (int i : {0, 1, 2, 3}) lit[i].secondary_color = lit[i].color + glm::vec4(0, 0, 0, 0.5f);
+  const raster::DrawState& ds = raster::prepare(t.ctx);
+  raster::triangle(ds, lit[0], lit[1], lit[2]);
+  raster::triangle(ds, lit[0], lit[2], lit[3]);
+  EXPECT_EQ(t.pixel(31, 4)[0], 255);  // 2 * (1 - 31.5 / 64) clamped
+  EXPECT_EQ(t.pixel(47, 4)[0], std::lrint(2 * (1 - 47.5 / 64) * 255));
+  EXPECT_EQ(t.pixel(47, 4)[3], 128);  // the secondary alpha takes no part
+}
+
 TEST(FragmentTest, DisabledDepthTestLeavesTheDepthBufferAlone) {
   TestFramebuffer t(16, 16);
   t.ctx.depth.depth_test = false;
