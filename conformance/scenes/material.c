@@ -76,6 +76,30 @@ static void draw_material_ambient_and_diffuse(void) {
 }
 
 /* --- colormaterial_* ---------------------------------------------------------------------- */
+/* --- material_in_begin_end ---------------------------------------------------------------- */
+/* A lit strip whose front diffuse and specular change between vertices, inside glBegin/glEnd:
+ * each vertex is lit with the material in force when it was given (§2.6.3, §2.14.2). */
+static void draw_material_in_begin_end(void) {
+  lit_begin();
+  sc_camera(3.0);
+  sc_mat4(GL_FRONT, GL_SPECULAR, 0.6f, 0.6f, 0.6f, 1.0f);
+  glMaterialf(GL_FRONT, GL_SHININESS, 20.0f);
+  for (int row = 0; row < 8; ++row) {
+    const float y0 = -1.2f + 0.3f * row, y1 = y0 + 0.3f;
+    glBegin(GL_QUAD_STRIP);
+    for (int i = 0; i <= 12; ++i) {
+      const float x = -1.2f + 0.2f * i, t = i / 12.0f;
+      sc_mat4(GL_FRONT, GL_DIFFUSE, 0.9f * t, 0.3f + 0.05f * row, 0.9f * (1.0f - t), 1.0f);
+      if (i == 6) glMaterialf(GL_FRONT, GL_SHININESS, 60.0f);
+      glNormal3f(0.4f * (t - 0.5f), 0.3f * (row / 8.0f - 0.5f), 1.0f);
+      glVertex3f(x, y0, 0.0f);
+      glVertex3f(x, y1, 0.0f);
+    }
+    glEnd();
+    glMaterialf(GL_FRONT, GL_SHININESS, 20.0f);
+  }
+}
+
 static void color_material_light(void) {
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (const GLfloat[4]){0.3f, 0.3f, 0.3f, 1.0f});
@@ -175,6 +199,9 @@ const scene material_scenes[] = {
     MAT("material_front_back", 128, 128, draw_material_front_back,
         "Separate GL_FRONT and GL_BACK materials (ambient, diffuse, specular, emission, "
         "shininess) with two-sided lighting on a bowl (§2.14.2, §2.14.1)."),
+    MAT("material_in_begin_end", 128, 128, draw_material_in_begin_end,
+        "glMaterial between glBegin and glEnd changes the front diffuse colour and shininess "
+        "from the next vertex on, within one quad strip (§2.6.3, §2.14.2)."),
     MAT("material_ambient_and_diffuse", 288, 96, draw_material_ambient_and_diffuse,
         "glMaterial(GL_AMBIENT_AND_DIFFUSE) sets both material colours at once (§2.14.2)."),
     MAT("colormaterial_ambient", 192, 96, draw_colormaterial_ambient,
