@@ -30,127 +30,145 @@ struct Corners {
   int32_t x[4], y[4];
 };
 
-Corners x_major_corners(TopDownPoint v1, TopDownPoint v2, float dx, float dy) {
-  float x1diff = v1.x - std::floor(v1.x) - 0.5f, y1diff = v1.y - std::floor(v1.y) - 0.5f;
-  float x2diff = v2.x - std::floor(v2.x) - 0.5f, y2diff = v2.y - std::floor(v2.y) - 0.5f;
-  const float dydx = dy / dx;
-  if (y2diff == -0.5f && dy < 0.0f) y2diff = 0.5f;
+// The fragment rule of §3.4.1 is stated per axis: a segment is x-major when |Δx| ≥ |Δy|
+// and y-major otherwise, and the rule treats the major axis (one fragment per column or
+// row) and the minor axis differently. The rule below works in (major, minor) coordinates
+// so the same code serves both.
+struct MajorMinor {
+  float major, minor;
+};
 
-  bool draw_start;
-  if (std::fabs(x1diff) + std::fabs(y1diff) < 0.5f) {
-    draw_start = true;  // starts inside its diamond
-  } else if (non_negative(x1diff) == non_negative(-dx)) {
-    draw_start = false;
-  } else if (non_negative(-y1diff) != non_negative(dy)) {
-    draw_start = true;
-  } else {
-    const float y_intersect = fraction(v1.y) + x1diff * dydx;
-    draw_start = y_intersect < 1.0f && y_intersect > 0.0f;
-  }
+struct MajorAxis {
+  bool is_x;
+  // llvmpipe's end test counts a crossing exactly on the end pixel's left edge
+  // (y-major) but not one exactly on its top edge (x-major; unreachable there).
+  bool end_exit_includes_minor_floor;
 
-  bool draw_end;
-  if (std::fabs(x2diff) + std::fabs(y2diff) < 0.5f) {
-    draw_end = false;  // ends inside its diamond, which it never leaves
-  } else if (non_negative(x2diff) != non_negative(-dx)) {
-    draw_end = false;
-  } else if (non_negative(-y2diff) == non_negative(dy)) {
-    draw_end = true;
-  } else {
-    const float y_intersect = fraction(v2.y) + x2diff * dydx;
-    draw_end = y_intersect < 1.0f && y_intersect > 0.0f;
+  MajorMinor split(TopDownPoint p) const {
+    return is_x ? MajorMinor{p.x, p.y} : MajorMinor{p.y, p.x};
   }
+  // §3.4.1's sign tests are in window coordinates, which the top-down frame mirrors in y:
+  // "non-negative in window coordinates" is v ≥ 0 along x but -v ≥ 0 along y. This also
+  // fixes which side a value of exactly zero falls on.
+  bool major_window_non_negative(float v) const { return non_negative(is_x ? v : -v); }
+  bool minor_window_non_negative(float v) const { return non_negative(is_x ? -v : v); }
+};
 
-  // Whether the parallelogram already covers each end's pixel.
-  const bool will_draw_start = non_negative(-x1diff) != non_negative(dx);
-  const bool will_draw_end = non_negative(x2diff) == non_negative(-dx) || x2diff == 0.0f;
-  float x_offset = 0.0f, y_offset = 0.0f, x_offset_end = 0.0f, y_offset_end = 0.0f;
-  if (dx < 0.0f) {
-    std::swap(v1, v2);  // v1 becomes the right end
-    if (will_draw_start != draw_start) {
-      x_offset_end = -x1diff - 0.5f;
-      y_offset_end = x_offset_end * dydx;
-    }
-    if (will_draw_end != draw_end) {
-      x_offset = -x2diff - 0.5f;
-      y_offset = x_offset * dydx;
-    }
-  } else {
-    if (will_draw_start != draw_start) {
-      x_offset = -x1diff + 0.5f;
-      y_offset = x_offset * dydx;
-    }
-    if (will_draw_end != draw_end) {
-      x_offset_end = -x2diff + 0.5f;
-      y_offset_end = x_offset_end * dydx;
-    }
-  }
-  const int32_t half = kHalfPixel;
-  const int32_t x0 = snap_top_down(v1.x + x_offset - 0.5f);
-  const int32_t x1 = snap_top_down(v2.x + x_offset_end - 0.5f);
-  const int32_t y0 = snap_top_down(v1.y + y_offset - 0.5f);
-  const int32_t y1 = snap_top_down(v2.y + y_offset_end - 0.5f);
-  return {{x0, x1, x1, x0}, {y0 - half, y1 - half, y1 + half, y0 + half}};
+constexpr MajorAxis kXMajor{true, false};
+constexpr MajorAxis kYMajor{false, true};
+
+// One end of the segment measured against its fragment's diamond (§3.4.1's R_f, the
+// points within 1/2 of the fragment centre in |Δx| + |Δy|).
+struct EndInDiamond {
+  MajorMinor p;                      // the end point itself
+  float major_offset, minor_offset;  // from the fragment centre
+};
+
+EndInDiamond measure(MajorMinor p) {
+  return {p, p.major - std::floor(p.major) - 0.5f, p.minor - std::floor(p.minor) - 0.5f};
 }
 
-Corners y_major_corners(TopDownPoint v1, TopDownPoint v2, float dx, float dy) {
-  float x1diff = v1.x - std::floor(v1.x) - 0.5f, y1diff = v1.y - std::floor(v1.y) - 0.5f;
-  float x2diff = v2.x - std::floor(v2.x) - 0.5f, y2diff = v2.y - std::floor(v2.y) - 0.5f;
-  const float dxdy = dx / dy;
-  if (x2diff == -0.5f && dx < 0.0f) x2diff = 0.5f;
+bool inside_diamond(const EndInDiamond& e) {
+  return std::fabs(e.major_offset) + std::fabs(e.minor_offset) < 0.5f;
+}
 
-  bool draw_start;
-  if (std::fabs(x1diff) + std::fabs(y1diff) < 0.5f) {
-    draw_start = true;
-  } else if (non_negative(-y1diff) == non_negative(dy)) {
-    draw_start = false;
-  } else if (non_negative(x1diff) != non_negative(-dx)) {
-    draw_start = true;
-  } else {
-    const float x_intersect = fraction(v1.x) + y1diff * dxdy;
-    draw_start = x_intersect < 1.0f && x_intersect > 0.0f;
-  }
+// Where the segment crosses the line through the fragment centre perpendicular to the
+// major axis, as a fraction of the minor pixel; within the pixel it passes through the
+// diamond and so exits it.
+float minor_crossing(const EndInDiamond& e, float slope) {
+  return fraction(e.p.minor) + e.major_offset * slope;
+}
 
-  bool draw_end;
-  if (std::fabs(x2diff) + std::fabs(y2diff) < 0.5f) {
-    draw_end = false;
-  } else if (non_negative(-y2diff) != non_negative(dy)) {
-    draw_end = false;
-  } else if (non_negative(x2diff) == non_negative(-dx)) {
-    draw_end = true;
-  } else {
-    const float x_intersect = fraction(v2.x) + y2diff * dxdy;
-    draw_end = x_intersect < 1.0f && x_intersect >= 0.0f;
-  }
+// The segment's direction of travel (from the start towards the end) in window terms.
+struct Travel {
+  float major_delta;  // start minus end, in the top-down frame
+  float slope;        // minor per major
+  bool major_positive, minor_positive;
+};
 
-  const bool will_draw_start = non_negative(y1diff) == non_negative(dy);
-  const bool will_draw_end = non_negative(-y2diff) == non_negative(dy) || y2diff == 0.0f;
-  float x_offset = 0.0f, y_offset = 0.0f, x_offset_end = 0.0f, y_offset_end = 0.0f;
-  if (dy > 0.0f) {
-    std::swap(v1, v2);  // v1 becomes the upper end (smaller y')
-    if (will_draw_start != draw_start) {
-      y_offset_end = -y1diff + 0.5f;
-      x_offset_end = y_offset_end * dxdy;
-    }
-    if (will_draw_end != draw_end) {
-      y_offset = -y2diff + 0.5f;
-      x_offset = y_offset * dxdy;
-    }
-  } else {
-    if (will_draw_start != draw_start) {
-      y_offset = -y1diff - 0.5f;
-      x_offset = y_offset * dxdy;
-    }
-    if (will_draw_end != draw_end) {
-      y_offset_end = -y2diff - 0.5f;
-      x_offset_end = y_offset_end * dxdy;
-    }
+// §3.4.1: the start fragment is produced when the segment exits the start's diamond.
+bool start_fragment_drawn(const MajorAxis& axis, const EndInDiamond& s, const Travel& t) {
+  // Starting inside the diamond, the segment must exit it.
+  if (inside_diamond(s)) return true;
+  // Starting ahead of the centre along the major axis, it moves away from the diamond.
+  if (axis.major_window_non_negative(s.major_offset) == t.major_positive) return false;
+  // Starting behind the centre on both axes, it runs through the diamond.
+  if (axis.minor_window_non_negative(s.minor_offset) != t.minor_positive) return true;
+  const float crossing = minor_crossing(s, t.slope);
+  return crossing < 1.0f && crossing > 0.0f;
+}
+
+// §3.4.1: the end fragment is produced only when the segment exits the end's diamond
+// before reaching the end; an end inside its diamond never leaves it.
+bool end_fragment_drawn(const MajorAxis& axis, const EndInDiamond& e, const Travel& t) {
+  if (inside_diamond(e)) return false;
+  // Ending short of the centre along the major axis, it has not exited.
+  if (axis.major_window_non_negative(e.major_offset) != t.major_positive) return false;
+  // Ending past the centre on both axes, it has run through the diamond.
+  if (axis.minor_window_non_negative(e.minor_offset) == t.minor_positive) return true;
+  const float crossing = minor_crossing(e, t.slope);
+  return crossing < 1.0f &&
+         (axis.end_exit_includes_minor_floor ? crossing >= 0.0f : crossing > 0.0f);
+}
+
+// The parallelogram spans the major axis from end to end; by itself it covers an end's
+// fragment when that fragment's centre lies ahead of the start, or not beyond the end.
+bool parallelogram_covers_start(const MajorAxis& axis, const EndInDiamond& s, const Travel& t) {
+  return axis.major_window_non_negative(-s.major_offset) == t.major_positive;
+}
+
+bool parallelogram_covers_end(const MajorAxis& axis, const EndInDiamond& e, const Travel& t) {
+  return axis.major_window_non_negative(e.major_offset) == t.major_positive ||
+         e.major_offset == 0.0f;
+}
+
+// Where the parallelogram ends, in the frame with pixel centres on integers. When its own coverage
+// of the end's fragment disagrees with §3.4.1, the end slides along the segment to the edge of its
+// pixel column (or row) that the segment enters through.
+MajorMinor parallelogram_end(const EndInDiamond& e, bool slide, const Travel& t) {
+  float major_shift = 0.0f, minor_shift = 0.0f;
+  if (slide) {
+    major_shift = -e.major_offset + (t.major_delta > 0.0f ? 0.5f : -0.5f);
+    minor_shift = major_shift * t.slope;
   }
+  return {e.p.major + major_shift - 0.5f, e.p.minor + minor_shift - 0.5f};
+}
+
+Corners diamond_exit_corners(const MajorAxis& axis, TopDownPoint start, TopDownPoint end) {
+  const MajorMinor a = axis.split(start), b = axis.split(end);
+  const float major_delta = a.major - b.major, minor_delta = a.minor - b.minor;
+  const Travel travel{major_delta, minor_delta / major_delta,
+                      axis.major_window_non_negative(-major_delta),
+                      axis.minor_window_non_negative(-minor_delta)};
+  const EndInDiamond s = measure(a);
+  EndInDiamond e = measure(b);
+  // An end exactly on a minor pixel boundary, reached from the pixel with the smaller
+  // frame coordinate, is measured against the pixel it arrives from, not the next one.
+  if (e.minor_offset == -0.5f && minor_delta < 0.0f) e.minor_offset = 0.5f;
+
+  const bool slide_start =
+      parallelogram_covers_start(axis, s, travel) != start_fragment_drawn(axis, s, travel);
+  const bool slide_end =
+      parallelogram_covers_end(axis, e, travel) != end_fragment_drawn(axis, e, travel);
+  MajorMinor first = parallelogram_end(s, slide_start, travel);
+  MajorMinor second = parallelogram_end(e, slide_end, travel);
+  // The corners run from the end with the greater window coordinate on the major axis.
+  if (travel.major_positive) std::swap(first, second);
+
+  const int32_t major0 = snap_top_down(first.major), major1 = snap_top_down(second.major);
+  const int32_t minor0 = snap_top_down(first.minor), minor1 = snap_top_down(second.minor);
+  // One pixel wide across the minor axis (§3.4.1: one fragment per major column or row).
   const int32_t half = kHalfPixel;
-  const int32_t x0 = snap_top_down(v1.x + x_offset - 0.5f);
-  const int32_t x1 = snap_top_down(v2.x + x_offset_end - 0.5f);
-  const int32_t y0 = snap_top_down(v1.y + y_offset - 0.5f);
-  const int32_t y1 = snap_top_down(v2.y + y_offset_end - 0.5f);
-  return {{x0 - half, x1 - half, x1 + half, x0 + half}, {y0, y1, y1, y0}};
+  Corners k;
+  int32_t* along = axis.is_x ? k.x : k.y;
+  int32_t* across = axis.is_x ? k.y : k.x;
+  const int32_t along_values[4] = {major0, major1, major1, major0};
+  const int32_t across_values[4] = {minor0 - half, minor1 - half, minor1 + half, minor0 + half};
+  for (int i = 0; i < 4; ++i) {
+    along[i] = along_values[i];
+    across[i] = across_values[i];
+  }
+  return k;
 }
 
 bool in_range(const Vertex& v) {
@@ -166,7 +184,7 @@ void line(const DrawState& ds, const Vertex& a, const Vertex& b) {
   const float dx = v1.x - v2.x, dy = v1.y - v2.y;
   if (dx * dx + dy * dy == 0.0f) return;
   const bool x_major = std::fabs(dx) >= std::fabs(dy);
-  const Corners k = x_major ? x_major_corners(v1, v2, dx, dy) : y_major_corners(v1, v2, dx, dy);
+  const Corners k = diamond_exit_corners(x_major ? kXMajor : kYMajor, v1, v2);
 
   // Back to bottom-up window coordinates with centres at 256 i + 128.
   const int64_t mirror = kSubpixelOne * ds.framebuffer_height - kHalfPixel;
