@@ -80,6 +80,13 @@ add_test(NAME conformance.scene-list
                  "-DDRIVERS=${_drivers}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scene_list.cmake)
 set_tests_properties(conformance.scene-list PROPERTIES LABELS conformance)
 
+if(TARGET utahgl)
+  add_test(NAME conformance.threads-identical
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh
+                   $<TARGET_FILE:conformance-utahgl>)
+  set_tests_properties(conformance.threads-identical PROPERTIES LABELS conformance)
+endif()
+
 set(CONFORMANCE_OUT ${CMAKE_BINARY_DIR}/conformance)
 add_custom_target(
   conformance-selfcheck

@@ -10,6 +10,7 @@
 #include "fragment/fragment.h"
 #include "fragment/lanes.h"
 #include "raster/draw_state.h"
+#include "raster/parallel.h"
 #include "state/limits.h"
 
 namespace utahgl::raster {
@@ -103,24 +104,25 @@ inline uint64_t edge_coverage(const EdgePlane& e, int64_t c, bool lanes) {
 
 // Shades every pixel of box inside all edges, in aligned 8x8 blocks: blocks
 // wholly outside an edge are skipped, and only the edges a block straddles
-// are tested per pixel.
+// are tested per pixel. Only block rows first, first + step, ... are done.
 template <size_t N>
-void rasterize(const DrawState& ds, const std::array<EdgePlane, N>& edges, const PixelRect& box,
-               const fragment::Attributes& attributes) {
+void rasterize_rows(const DrawState& ds, const std::array<EdgePlane, N>& edges,
+                    const PixelRect& box, const fragment::Attributes& attributes, int first,
+                    int step) {
   constexpr int kBlock = detail::kBlock;
   const int ox = box.x0 & ~(kBlock - 1), oy = box.y0 & ~(kBlock - 1);
   // outer / inner: the largest / smallest offset from a block's lower-left pixel.
-  std::array<int64_t, N> row_c, outer, inner;
+  std::array<int64_t, N> outer, inner;
   std::array<bool, N> lanes;
   for (size_t k = 0; k < N; ++k) {
     const EdgePlane& e = edges[k];
-    row_c[k] = e.c + e.dcdx * ox + e.dcdy * oy;
     outer[k] = (kBlock - 1) * (std::max<int64_t>(e.dcdx, 0) + std::max<int64_t>(e.dcdy, 0));
     inner[k] = (kBlock - 1) * (std::min<int64_t>(e.dcdx, 0) + std::min<int64_t>(e.dcdy, 0));
     lanes[k] = detail::fits_lanes(e);
   }
-  for (int by = oy; by < box.y1; by += kBlock) {
-    std::array<int64_t, N> c = row_c;
+  for (int by = oy + first * kBlock; by < box.y1; by += step * kBlock) {
+    std::array<int64_t, N> c;
+    for (size_t k = 0; k < N; ++k) c[k] = edges[k].c + edges[k].dcdx * ox + edges[k].dcdy * by;
     for (int bx = ox; bx < box.x1; bx += kBlock) {
       bool outside = false;
       for (size_t k = 0; k < N; ++k) outside |= c[k] + outer[k] < 0;
@@ -133,8 +135,36 @@ void rasterize(const DrawState& ds, const std::array<EdgePlane, N>& edges, const
       }
       for (size_t k = 0; k < N; ++k) c[k] += edges[k].dcdx * kBlock;
     }
-    for (size_t k = 0; k < N; ++k) row_c[k] += edges[k].dcdy * kBlock;
   }
+}
+
+// Boxes of at least this many pixels are worth sharing between threads.
+inline constexpr int64_t kParallelPixels = 128 * 128;
+
+template <size_t N>
+struct RowsJob {
+  const DrawState* ds;
+  const std::array<EdgePlane, N>* edges;
+  const PixelRect* box;
+  const fragment::Attributes* attributes;
+
+  static void part(const void* data, int index, int parts) {
+    const RowsJob& j = *static_cast<const RowsJob*>(data);
+    rasterize_rows(*j.ds, *j.edges, *j.box, *j.attributes, index, parts);
+  }
+};
+
+// Large boxes have their block rows dealt out to the raster threads.
+template <size_t N>
+void rasterize(const DrawState& ds, const std::array<EdgePlane, N>& edges, const PixelRect& box,
+               const fragment::Attributes& attributes) {
+  const int64_t pixels = int64_t{box.x1 - box.x0} * (box.y1 - box.y0);
+  if (pixels < kParallelPixels || raster_threads() == 1) {
+    rasterize_rows(ds, edges, box, attributes, 0, 1);
+    return;
+  }
+  const RowsJob<N> job{&ds, &edges, &box, &attributes};
+  run_parts(&RowsJob<N>::part, &job);
 }
 
 }  // namespace utahgl::raster
