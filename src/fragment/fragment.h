@@ -27,14 +27,13 @@ struct Plane {
   double at(double x, double y) const { return a0 + dadx * x + dady * y; }
 };
 
-// §3.5.1: depth is interpolated linearly in window space; colour and texture
-// coordinates perspective-correctly, as planes of a / w divided by the plane of 1 / w.
+// §3.5.1: depth is interpolated linearly in window space; colours
+// perspective-correctly, as planes of a / w divided by the plane of 1 / w.
 struct Attributes {
   Plane z;
   Plane inv_w;
   std::array<Plane, 4> color_over_w;
-  std::array<Plane, 3> secondary_over_w;  // §3.9: RGB of the secondary colour
-  std::array<Plane, 4> texture_over_w;
+  std::array<Plane, 3> secondary_over_w;  // §3.9: RGB of the secondary colour; set when summed
 };
 
 // Where fragments land and the state-dependent constants of their path.

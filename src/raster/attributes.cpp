@@ -27,14 +27,14 @@ fragment::Plane constant(double value) { return {value, 0.0, 0.0}; }
 }  // namespace
 
 fragment::Attributes triangle_attributes(const double (&x)[3], const double (&y)[3],
-                                         const Vertex* const (&v)[3]) {
+                                         const Vertex* const (&v)[3], bool secondary) {
   const double dx1 = x[1] - x[0], dy1 = y[1] - y[0];
   const double dx2 = x[2] - x[0], dy2 = y[2] - y[0];
   const TriangleSolver s{x[0], y[0], dx1, dy1, dx2, dy2, 1.0 / (dx1 * dy2 - dx2 * dy1)};
   fragment::Attributes a;
   a.z = s.plane(v[0]->z, v[1]->z, v[2]->z);
   a.inv_w = s.plane(v[0]->inv_w, v[1]->inv_w, v[2]->inv_w);
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; secondary && k < 3; ++k) {
     a.secondary_over_w[k] = s.plane(double{v[0]->secondary_color[k]} * v[0]->inv_w,
                                     double{v[1]->secondary_color[k]} * v[1]->inv_w,
                                     double{v[2]->secondary_color[k]} * v[2]->inv_w);
@@ -43,27 +43,23 @@ fragment::Attributes triangle_attributes(const double (&x)[3], const double (&y)
     a.color_over_w[k] =
         s.plane(double{v[0]->color[k]} * v[0]->inv_w, double{v[1]->color[k]} * v[1]->inv_w,
                 double{v[2]->color[k]} * v[2]->inv_w);
-    a.texture_over_w[k] = s.plane(double{v[0]->texture_coords[k]} * v[0]->inv_w,
-                                  double{v[1]->texture_coords[k]} * v[1]->inv_w,
-                                  double{v[2]->texture_coords[k]} * v[2]->inv_w);
   }
   return a;
 }
 
-fragment::Attributes line_attributes(const Vertex& a, const Vertex& b, bool x_major) {
+fragment::Attributes line_attributes(const Vertex& a, const Vertex& b, bool x_major,
+                                     bool secondary) {
   const double sa = x_major ? a.x : a.y, sb = x_major ? b.x : b.y;
   auto plane = [&](double fa, double fb) { return axis_plane(sa, sb, fa, fb, x_major); };
   fragment::Attributes out;
   out.z = plane(a.z, b.z);
   out.inv_w = plane(a.inv_w, b.inv_w);
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; secondary && k < 3; ++k) {
     out.secondary_over_w[k] =
         plane(double{a.secondary_color[k]} * a.inv_w, double{b.secondary_color[k]} * b.inv_w);
   }
   for (int k = 0; k < 4; ++k) {
     out.color_over_w[k] = plane(double{a.color[k]} * a.inv_w, double{b.color[k]} * b.inv_w);
-    out.texture_over_w[k] =
-        plane(double{a.texture_coords[k]} * a.inv_w, double{b.texture_coords[k]} * b.inv_w);
   }
   return out;
 }
@@ -73,10 +69,7 @@ fragment::Attributes point_attributes(const Vertex& v) {
   out.z = constant(v.z);
   out.inv_w = constant(1.0);  // nothing varies, so nothing needs correcting
   for (int k = 0; k < 3; ++k) out.secondary_over_w[k] = constant(v.secondary_color[k]);
-  for (int k = 0; k < 4; ++k) {
-    out.color_over_w[k] = constant(v.color[k]);
-    out.texture_over_w[k] = constant(v.texture_coords[k]);
-  }
+  for (int k = 0; k < 4; ++k) out.color_over_w[k] = constant(v.color[k]);
   return out;
 }
 

@@ -7,13 +7,14 @@
 namespace utahgl::raster {
 
 // §3.5.1: the planes through three vertices at window positions (x[i], y[i]),
-// which must not be collinear.
+// which must not be collinear; the secondary colour's only when `secondary`.
 fragment::Attributes triangle_attributes(const double (&x)[3], const double (&y)[3],
-                                         const Vertex* const (&v)[3]);
+                                         const Vertex* const (&v)[3], bool secondary);
 
 // §3.4.1: attributes vary along the major axis of the line only, as in
 // llvmpipe (and the wide-line rule of §3.4.2).
-fragment::Attributes line_attributes(const Vertex& a, const Vertex& b, bool x_major);
+fragment::Attributes line_attributes(const Vertex& a, const Vertex& b, bool x_major,
+                                     bool secondary);
 
 // §3.3: a point has its vertex's attributes throughout.
 fragment::Attributes point_attributes(const Vertex& v);

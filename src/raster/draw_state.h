@@ -19,6 +19,7 @@ struct DrawState {
   fragment::BlockFn shade = nullptr;  // never called while bounds is empty
   PixelRect bounds;                   // viewport ∩ framebuffer: nothing is drawn outside
   int framebuffer_height = 0;         // lines mirror into llvmpipe's top-down frame
+  bool color_sum = false;             // §3.9: the secondary colour is interpolated and added
   int subpixel_shift_x = 0;           // test hook, in 1/256 pixel (Context)
   int subpixel_shift_y = 0;
 };

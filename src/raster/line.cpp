@@ -199,7 +199,7 @@ void line(const DrawState& ds, const Vertex& a, const Vertex& b) {
   if (box.empty()) return;
   const std::array<EdgePlane, 4> edges = {edge(p[0], p[1]), edge(p[1], p[2]), edge(p[2], p[3]),
                                           edge(p[3], p[0])};
-  rasterize(ds, edges, box, line_attributes(a, b, x_major));
+  rasterize(ds, edges, box, line_attributes(a, b, x_major, ds.color_sum));
 }
 
 }  // namespace utahgl::raster

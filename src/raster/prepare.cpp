@@ -48,9 +48,10 @@ DrawState build(const Context& ctx) {
   key.format = fb->color.format;
   key.color_write = t.color_mask != 0;
   // §3.9: lighting with SEPARATE_SPECULAR_COLOR is what makes a secondary colour.
-  key.color_sum = ctx.lighting.lighting &&
-                  ctx.lighting.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
+  key.color_sum =
+      ctx.lighting.lighting && ctx.lighting.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
   set_depth(ctx, *fb, &t, &key);
+  ds.color_sum = key.color_sum;
   ds.shade = fragment::select_path(key);
   return ds;
 }

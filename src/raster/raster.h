@@ -13,9 +13,9 @@ namespace raster {
 
 // One vertex in window coordinates (§2.11.1) with the data §3.5 interpolates.
 struct Vertex {
-  float x = 0, y = 0;  // window x, y in pixels (pixel centres at half-integers)
-  float z = 0;         // window depth in [0, 1] (after glDepthRange)
-  float inv_w = 1;     // 1 / w_clip, for perspective-correct interpolation (§3.5.1)
+  float x = 0, y = 0;            // window x, y in pixels (pixel centres at half-integers)
+  float z = 0;                   // window depth in [0, 1] (after glDepthRange)
+  float inv_w = 1;               // 1 / w_clip, for perspective-correct interpolation (§3.5.1)
   glm::vec4 color{0};            // primary colour, clamped to [0, 1]
   glm::vec4 secondary_color{0};  // §2.14.1 secondary colour, clamped; summed per fragment (§3.9)
   glm::vec4 texture_coords{0, 0, 0, 1};

@@ -38,7 +38,7 @@ void triangle(const DrawState& ds, const Vertex& a, const Vertex& b, const Verte
       y[i] = static_cast<double>(p[i].y) / kSubpixelOne;
     }
   }
-  rasterize(ds, edges, box, triangle_attributes(x, y, v));
+  rasterize(ds, edges, box, triangle_attributes(x, y, v, ds.color_sum));
 }
 
 }  // namespace utahgl::raster

@@ -149,8 +149,7 @@ TEST(FragmentTest, DepthConvertsToEachBufferPrecision) {
     float z;
     uint32_t expected;
   };
-  const Case cases[] = {
-      {16, 0.5f, 32768}, {16, 1.0f, 0xffff}, {24, 0.5f, 0x800000}, {24, 0.0f, 0}};
+  const Case cases[] = {{16, 0.5f, 32768}, {16, 1.0f, 0xffff}, {24, 0.5f, 0x800000}, {24, 0.0f, 0}};
   for (const Case& c : cases) {
     TestFramebuffer t(8, 8, ColorFormat::kRGBA8, c.bits);
     t.ctx.depth.depth_test = true;
@@ -178,27 +177,29 @@ TEST(FragmentTest, SmoothColourIsPerspectiveCorrect) {
   }
 }
 
-TEST(FragmentTest, TextureCoordinatesInterpolatePerspectiveCorrectly) {
+// §3.5.1 eq. 3.9 for every component of the planes, primary and secondary.
+TEST(FragmentTest, PlanesInterpolatePerspectiveCorrectly) {
   raster::Vertex v0 = vertex(0, 0), v1 = vertex(40, 0), v2 = vertex(0, 40);
   v0.inv_w = 1.0f;
   v1.inv_w = 0.5f;
   v2.inv_w = 0.25f;
-  v0.texture_coords = {0, 0, 0, 1};
-  v1.texture_coords = {1, 0, 0, 1};
-  v2.texture_coords = {0, 1, 0.5f, 1};
+  v0.color = v0.secondary_color = {0, 0, 0, 1};
+  v1.color = v1.secondary_color = {1, 0, 0, 1};
+  v2.color = v2.secondary_color = {0, 1, 0.5f, 1};
   const double x[3] = {0, 40, 0}, y[3] = {0, 0, 40};
   const raster::Vertex* v[3] = {&v0, &v1, &v2};
-  const fragment::Attributes attr = raster::triangle_attributes(x, y, v);
+  const fragment::Attributes attr = raster::triangle_attributes(x, y, v, true);
   // At screen-space barycentrics (b0, b1, b2), eq. 3.9 weighs each by 1 / w.
   const double px = 10.5, py = 12.5;
   const double b1 = px / 40, b2 = py / 40, b0 = 1 - b1 - b2;
   const double q = b0 * 1.0 + b1 * 0.5 + b2 * 0.25;
   const double s = b1 * 0.5 / q, t = b2 * 0.25 / q;
   const double inv_w = attr.inv_w.at(px, py);
-  EXPECT_NEAR(attr.texture_over_w[0].at(px, py) / inv_w, s, 1e-9);
-  EXPECT_NEAR(attr.texture_over_w[1].at(px, py) / inv_w, t, 1e-9);
-  EXPECT_NEAR(attr.texture_over_w[2].at(px, py) / inv_w, 0.5 * t, 1e-9);
-  EXPECT_NEAR(attr.texture_over_w[3].at(px, py) / inv_w, 1.0, 1e-9);
+  const double expected[4] = {s, t, 0.5 * t, 1.0};
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(attr.color_over_w[k].at(px, py) / inv_w, expected[k], 1e-9);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(attr.secondary_over_w[k].at(px, py) / inv_w, expected[k], 1e-9);
 }
 
 TEST(FragmentTest, LineColourIsInterpolatedAlongTheLine) {
