@@ -33,3 +33,10 @@ endif()
 if(UTAHGL_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The generated headers match the registry they come from.
+if(EXISTS /usr/share/khronos-api/gl.xml)
+  add_test(NAME headers.generated
+           COMMAND ${PROJECT_SOURCE_DIR}/tools/check_generated.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(headers.generated PROPERTIES LABELS headers)
+endif()

@@ -15,8 +15,8 @@ import xml.etree.ElementTree as ET
 GL_H_FEATURES = ["GL_VERSION_1_0", "GL_VERSION_1_1", "GL_VERSION_1_2", "GL_VERSION_1_3"]
 GL_H_EXTENSIONS = ["GL_ARB_multitexture"]
 GLEXT_FEATURES = ["GL_VERSION_1_2", "GL_VERSION_1_3", "GL_VERSION_1_4", "GL_VERSION_1_5"]
-# Extensions utahgl implements; extend as they land.
-GLEXT_EXTENSIONS = ["GL_WIN_phong_shading"]
+# Extensions utahgl implements (and lists in GL_EXTENSIONS); extend as they land.
+GLEXT_EXTENSIONS = []
 # The entry points the library exports (every GL 1.x command).
 EXPORTED_FEATURES = ["GL_VERSION_1_0", "GL_VERSION_1_1", "GL_VERSION_1_2",
                      "GL_VERSION_1_3", "GL_VERSION_1_4", "GL_VERSION_1_5"]
