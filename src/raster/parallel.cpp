@@ -7,6 +7,8 @@
 #include <thread>
 #include <vector>
 
+#include <unistd.h>
+
 namespace utahgl::raster {
 namespace {
 
@@ -37,7 +39,8 @@ class Workers {
 
   void run(void (*part)(const void*, int, int), const void* data) {
     std::unique_lock lock(busy_, std::try_to_lock);
-    if (!lock.owns_lock() || parts_ == 1) {
+    // A forked child has none of the workers: it rasterizes alone.
+    if (!lock.owns_lock() || parts_ == 1 || getpid() != owner_) {
       for (int i = 0; i < parts_; ++i) part(data, i, parts_);
       return;
     }
@@ -63,6 +66,7 @@ class Workers {
   }
 
   const int parts_;
+  const pid_t owner_ = getpid();
   std::vector<std::thread> threads_;
   std::mutex busy_;
   std::atomic<unsigned> generation_{0};
