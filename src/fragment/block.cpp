@@ -184,8 +184,8 @@ void shade_block(const Target& target, const Attributes& a, int x, int y, uint64
       for (int half = 0; half < 2; ++half) {
         const uint32_t bits = span_bits(mask, row, half);
         if (bits == 0) continue;
-        const U32x4 live = depth_test<kFunc, kDepthWrite>(
-            t, z, span(t, x, y, row, half, bits), lane_mask(bits));
+        const U32x4 live =
+            depth_test<kFunc, kDepthWrite>(t, z, span(t, x, y, row, half, bits), lane_mask(bits));
         passed |= uint64_t{bits_of(live)} << (row * kBlockSize + half * kLanes);
       }
     }
@@ -200,8 +200,7 @@ void shade_block(const Target& target, const Attributes& a, int x, int y, uint64
         const uint32_t bits = span_bits(mask, row, half);
         if (bits == 0) continue;
         write_color<static_cast<ColorFormat>(kColor % kColorFormatCount)>(
-            t, color, span(t, x, y, row, half, bits),
-                                                      lane_mask(bits));
+            t, color, span(t, x, y, row, half, bits), lane_mask(bits));
       }
     }
   }
@@ -243,9 +242,9 @@ BlockFn select_path(const PathKey& key) {
                          : static_cast<int>(GL_ALWAYS - GL_NEVER);
     depth = 1 + func * 2 + (key.depth_write ? 1 : 0);
   }
-  const int color = key.color_write ? static_cast<int>(key.format) +
-                                          (key.color_sum ? kColorFormatCount : 0)
-                                    : kNoColor;
+  const int color = key.color_write
+                        ? static_cast<int>(key.format) + (key.color_sum ? kColorFormatCount : 0)
+                        : kNoColor;
   return kPaths[depth * kColorVariants + color];
 }
 
