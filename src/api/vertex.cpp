@@ -1,62 +1,11 @@
 // §2.6-2.8: Begin/End and the vertex commands, current values.
-#include "api/entry.h"
-#include "api/variants.h"
+#include "api/attributes.h"
 #include "geometry/pipeline.h"
-#include "state/color_material.h"
 
 namespace utahgl::api {
 namespace {
 
 bool valid_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }
-
-template <int N, typename T>
-void vertex(const T* v) {
-  UTAHGL_CONTEXT(ctx);
-  if (!ctx->begin_end.inside) return;  // §2.7: undefined outside Begin/End; ignored
-  glm::vec4 p(0.0f, 0.0f, 0.0f, 1.0f);
-  for (int i = 0; i < N; ++i) p[i] = plain(v[i]);
-  VertexBatch& b = ctx->begin_end.batch;
-  const CurrentState& cur = ctx->current;
-  b.position.push_back(p);
-  b.normal.push_back(cur.normal);
-  b.color.push_back(cur.color);
-  b.texture_coords.push_back(cur.texture_coords);
-  b.edge_flag.push_back(cur.edge_flag);
-}
-
-template <int N, typename T>
-void normal(const T* v) {
-  UTAHGL_CONTEXT(ctx);
-  for (int i = 0; i < N; ++i) ctx->current.normal[i] = normalized(v[i]);
-}
-
-template <int N, typename T>
-void color(const T* v) {
-  UTAHGL_CONTEXT(ctx);
-  glm::vec4 c(0.0f, 0.0f, 0.0f, 1.0f);
-  for (int i = 0; i < N; ++i) c[i] = normalized(v[i]);
-  ctx->current.color = c;
-  // §2.14.3: with COLOR_MATERIAL the tracked material follows the colour.
-  if (ctx->lighting.color_material) {
-    apply_color_material(ctx->lighting, c);
-    ctx->dirty |= kDirtyLighting;
-  }
-}
-
-template <int N, typename T>
-void tex_coord(const T* v) {
-  UTAHGL_CONTEXT(ctx);
-  glm::vec4 t(0.0f, 0.0f, 0.0f, 1.0f);
-  for (int i = 0; i < N; ++i) t[i] = plain(v[i]);
-  ctx->current.texture_coords = t;
-}
-
-template <int N, typename T>
-void index(const T* v) {
-  static_assert(N == 1);
-  UTAHGL_CONTEXT(ctx);
-  ctx->current.index = plain(v[0]);
-}
 
 // §2.10: Rect is a polygon in the z = 0 plane, counter-clockwise for x1 < x2, y1 < y2.
 template <typename T>

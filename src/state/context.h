@@ -28,6 +28,38 @@ struct CurrentState {
   bool edge_flag = true;
 };
 
+// Tables 6.6-6.7: client vertex arrays (§2.8), one entry per array kind.
+enum ArrayKind {
+  kVertexArray,
+  kNormalArray,
+  kColorArray,
+  kTextureCoordArray,
+  kEdgeFlagArray,
+  kIndexArray,
+  kArrayKindCount
+};
+
+struct ClientArray {
+  bool enabled = false;
+  GLint size = 4;
+  GLenum type = GL_FLOAT;  // edge flags are GLboolean, kept as GL_UNSIGNED_BYTE
+  GLsizei stride = 0;      // as given; 0 means tightly packed
+  const void* pointer = nullptr;
+};
+
+struct VertexArrayState {
+  std::array<ClientArray, kArrayKindCount> arrays{};
+  VertexBatch batch;  // reused by every array draw: no allocation in steady state
+
+  VertexArrayState() {
+    arrays[kNormalArray].size = 3;
+    arrays[kEdgeFlagArray] = {false, 1, GL_UNSIGNED_BYTE, 0, nullptr};
+    arrays[kIndexArray].size = 1;
+  }
+  ClientArray& operator[](ArrayKind k) { return arrays[k]; }
+  const ClientArray& operator[](ArrayKind k) const { return arrays[k]; }
+};
+
 // Table 6.4: transformation state.
 struct TransformState {
   GLenum matrix_mode = GL_MODELVIEW;
@@ -144,6 +176,7 @@ struct DerivedState {
 
 struct Context {
   CurrentState current;
+  VertexArrayState vertex_array;
   TransformState transform;
   LightingState lighting;
   PolygonState polygon;

@@ -189,6 +189,36 @@ TEST_F(ApiStateDefaults, CapabilitiesOff) {
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
 
+// Tables 6.6-6.7: vertex arrays are disabled, queryable with glIsEnabled (and glGet) but
+// client state: glEnable of them is INVALID_ENUM (§2.8).
+TEST_F(ApiStateDefaults, VertexArrays) {
+  for (GLenum a : {GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY,
+                   GL_EDGE_FLAG_ARRAY, GL_INDEX_ARRAY}) {
+    EXPECT_EQ(glIsEnabled(a), GL_FALSE);
+    EXPECT_EQ(GetInt(a), 0);
+    EXPECT_GL_ERROR(GL_NO_ERROR);
+    glEnable(a);
+    EXPECT_GL_ERROR(GL_INVALID_ENUM);
+    glDisable(a);
+    EXPECT_GL_ERROR(GL_INVALID_ENUM);
+  }
+  EXPECT_EQ(GetInt(GL_VERTEX_ARRAY_SIZE), 4);
+  EXPECT_EQ(GetInt(GL_VERTEX_ARRAY_TYPE), GL_FLOAT);
+  EXPECT_EQ(GetInt(GL_VERTEX_ARRAY_STRIDE), 0);
+  EXPECT_EQ(GetInt(GL_NORMAL_ARRAY_TYPE), GL_FLOAT);
+  EXPECT_EQ(GetInt(GL_NORMAL_ARRAY_STRIDE), 0);
+  EXPECT_EQ(GetInt(GL_COLOR_ARRAY_SIZE), 4);
+  EXPECT_EQ(GetInt(GL_COLOR_ARRAY_TYPE), GL_FLOAT);
+  EXPECT_EQ(GetInt(GL_COLOR_ARRAY_STRIDE), 0);
+  EXPECT_EQ(GetInt(GL_TEXTURE_COORD_ARRAY_SIZE), 4);
+  EXPECT_EQ(GetInt(GL_TEXTURE_COORD_ARRAY_TYPE), GL_FLOAT);
+  EXPECT_EQ(GetInt(GL_TEXTURE_COORD_ARRAY_STRIDE), 0);
+  EXPECT_EQ(GetInt(GL_EDGE_FLAG_ARRAY_STRIDE), 0);
+  EXPECT_EQ(GetInt(GL_INDEX_ARRAY_TYPE), GL_FLOAT);
+  EXPECT_EQ(GetInt(GL_INDEX_ARRAY_STRIDE), 0);
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
 // The other capabilities of GL 1.5 (fog, texturing, blending, ...): glIsEnabled
 // must accept each one (§6.1.1, tables 6.6-6.29) and report it disabled, even
 // where the feature is not implemented yet; MULTISAMPLE starts TRUE (table 6.29).
@@ -231,10 +261,6 @@ TEST_F(ApiStateDefaults, NotYetImplementedCapabilitiesAreUnknownEnums) {
       UTAHGL_CAP(GL_SAMPLE_ALPHA_TO_COVERAGE),
       UTAHGL_CAP(GL_SAMPLE_ALPHA_TO_ONE),
       UTAHGL_CAP(GL_SAMPLE_COVERAGE),
-      UTAHGL_CAP(GL_VERTEX_ARRAY),
-      UTAHGL_CAP(GL_NORMAL_ARRAY),
-      UTAHGL_CAP(GL_COLOR_ARRAY),
-      UTAHGL_CAP(GL_TEXTURE_COORD_ARRAY),
       UTAHGL_CAP(GL_MULTISAMPLE),
   };
 #undef UTAHGL_CAP

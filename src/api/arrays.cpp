@@ -1,0 +1,399 @@
+// §2.8: client-side vertex arrays. Drawing gathers the enabled arrays into one
+// reused VertexBatch (current values for the disabled ones) and hands it to
+// geometry::draw, the path glEnd takes; glArrayElement feeds the immediate-mode
+// sinks of api/attributes.h.
+//
+// An enabled array with a null pointer (undefined in the spec) draws nothing:
+// array draws and glArrayElement are then ignored, without an error.
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
+
+#include "api/attributes.h"
+#include "geometry/pipeline.h"
+
+namespace utahgl::api {
+namespace {
+
+constexpr uint32_t type_bit(GLenum type) { return 1u << (type - GL_BYTE); }
+constexpr uint32_t kB = type_bit(GL_BYTE), kUB = type_bit(GL_UNSIGNED_BYTE);
+constexpr uint32_t kS = type_bit(GL_SHORT), kUS = type_bit(GL_UNSIGNED_SHORT);
+constexpr uint32_t kI = type_bit(GL_INT), kUI = type_bit(GL_UNSIGNED_INT);
+constexpr uint32_t kF = type_bit(GL_FLOAT), kD = type_bit(GL_DOUBLE);
+
+// Table 2.4: the sizes (bit n for size n) and types each pointer command accepts.
+struct PointerRule {
+  uint32_t sizes;
+  uint32_t types;
+};
+constexpr PointerRule kPointerRules[kArrayKindCount] = {
+    /* kVertexArray */ {0b11100, kS | kI | kF | kD},
+    /* kNormalArray */ {0b01000, kB | kS | kI | kF | kD},
+    /* kColorArray */ {0b11000, kB | kUB | kS | kUS | kI | kUI | kF | kD},
+    /* kTextureCoordArray */ {0b11110, kS | kI | kF | kD},
+    /* kEdgeFlagArray */ {0b00010, kUB},  // GLboolean
+    /* kIndexArray */ {0b00010, kUB | kS | kI | kF | kD},
+};
+
+bool allowed(uint32_t mask, GLenum type) {
+  return type >= GL_BYTE && type <= GL_DOUBLE && (mask & type_bit(type)) != 0;
+}
+
+bool valid_mode(GLenum mode) { return mode <= GL_POLYGON; }
+
+bool valid_index_type(GLenum type) {
+  return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT;
+}
+
+// §2.8: the pointer commands of table 2.4, differing only by their rule.
+void set_pointer(ArrayKind kind, GLint size, GLenum type, GLsizei stride, const void* pointer) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  const PointerRule& rule = kPointerRules[kind];
+  const bool bad_size = size < 1 || size > 4 || (rule.sizes & (1u << size)) == 0;
+  if (reject(*ctx, bad_size || stride < 0, GL_INVALID_VALUE)) return;
+  if (reject(*ctx, !allowed(rule.types, type), GL_INVALID_ENUM)) return;
+  ClientArray& a = ctx->vertex_array[kind];
+  a = {a.enabled, size, type, stride, pointer};
+}
+
+// Calls f(T{}) with the C type of a GL type enum.
+template <typename F>
+void with_type(GLenum type, F&& f) {
+  switch (type) {
+    case GL_BYTE: f(GLbyte{}); break;
+    case GL_UNSIGNED_BYTE: f(GLubyte{}); break;
+    case GL_SHORT: f(GLshort{}); break;
+    case GL_UNSIGNED_SHORT: f(GLushort{}); break;
+    case GL_INT: f(GLint{}); break;
+    case GL_UNSIGNED_INT: f(GLuint{}); break;
+    case GL_FLOAT: f(GLfloat{}); break;
+    case GL_DOUBLE: f(GLdouble{}); break;
+    default: break;
+  }
+}
+
+// §2.8: element i starts stride bytes after element i - 1; stride 0 packs tightly.
+const uint8_t* element(const ClientArray& a, ptrdiff_t i, size_t component_size) {
+  const ptrdiff_t stride = a.stride ? a.stride : a.size * static_cast<ptrdiff_t>(component_size);
+  return static_cast<const uint8_t*>(a.pointer) + i * stride;
+}
+
+// Reads element i's components (memcpy: arrays need not be aligned).
+template <typename T>
+void read(const ClientArray& a, ptrdiff_t i, T (&v)[4]) {
+  std::memcpy(v, element(a, i, sizeof(T)), a.size * sizeof(T));
+}
+
+bool drawable(const VertexArrayState& va) {
+  return std::none_of(va.arrays.begin(), va.arrays.end(),
+                      [](const ClientArray& a) { return a.enabled && !a.pointer; });
+}
+
+// --- glArrayElement: the immediate-mode commands of §2.8 ---------------------
+
+// Calls f.operator()<N>(const T*) with element i of a.
+template <typename F>
+void with_element(const ClientArray& a, GLint i, F&& f) {
+  with_type(a.type, [&](auto tag) {
+    using T = decltype(tag);
+    T v[4] = {};
+    read(a, i, v);
+    switch (a.size) {
+      case 1: f.template operator()<1>(static_cast<const T*>(v)); break;
+      case 2: f.template operator()<2>(static_cast<const T*>(v)); break;
+      case 3: f.template operator()<3>(static_cast<const T*>(v)); break;
+      case 4: f.template operator()<4>(static_cast<const T*>(v)); break;
+      default: break;
+    }
+  });
+}
+
+void array_element(const VertexArrayState& va, GLint i) {
+  auto emit = [&](ArrayKind kind, auto&& sink) {
+    if (va[kind].enabled) with_element(va[kind], i, sink);
+  };
+  emit(kEdgeFlagArray,
+       []<int N, typename T>(const T* v) { glEdgeFlag(v[0] ? GL_TRUE : GL_FALSE); });
+  emit(kTextureCoordArray, []<int N, typename T>(const T* v) { tex_coord<N>(v); });
+  emit(kColorArray, []<int N, typename T>(const T* v) { color<N>(v); });
+  emit(kNormalArray, []<int N, typename T>(const T* v) {
+    if constexpr (N == 3) normal<3>(v);
+  });
+  emit(kIndexArray, []<int N, typename T>(const T* v) {
+    if constexpr (N == 1) index<1>(v);
+  });
+  emit(kVertexArray, []<int N, typename T>(const T* v) { vertex<N>(v); });
+}
+
+// --- Array draws: gather, then geometry::draw ---------------------------------
+
+// Array elements to draw: first + k (DrawArrays) or indices[k] (DrawElements).
+struct Sequential {
+  GLint first;
+  ptrdiff_t operator()(GLsizei k) const { return ptrdiff_t(first) + k; }
+};
+template <typename I>
+struct Indexed {
+  const I* indices;
+  ptrdiff_t operator()(GLsizei k) const {
+    I i;
+    std::memcpy(&i, indices + k, sizeof(I));
+    return ptrdiff_t(i);
+  }
+};
+
+// Fills out[0, count) from array a converted as the matching command converts
+// (§2.7: normalized for colours and normals), `init` supplying the defaults of
+// missing components; the current value when a is disabled.
+template <bool kNormalize, typename V, typename Elements>
+void gather(const ClientArray& a, const V& current, const V& init, GLsizei count, Elements elements,
+            std::vector<V>& out) {
+  out.resize(count);
+  if (!a.enabled) {
+    std::fill(out.begin(), out.end(), current);
+    return;
+  }
+  with_type(a.type, [&](auto tag) {
+    using T = decltype(tag);
+    for (GLsizei k = 0; k < count; ++k) {
+      T v[4];
+      read(a, elements(k), v);
+      V x = init;
+      for (int c = 0; c < a.size; ++c) x[c] = kNormalize ? normalized(v[c]) : plain(v[c]);
+      out[k] = x;
+    }
+  });
+}
+
+template <typename Elements>
+void gather_edge_flags(const ClientArray& a, bool current, GLsizei count, Elements elements,
+                       std::vector<uint8_t>& out) {
+  out.resize(count);
+  for (GLsizei k = 0; k < count; ++k) {
+    GLboolean flag = current;
+    if (a.enabled) std::memcpy(&flag, element(a, elements(k), 1), 1);
+    out[k] = flag != GL_FALSE;
+  }
+}
+
+// §2.8: as Begin(mode), ArrayElement for each element, End; count > 0, and the
+// vertex array is enabled. The current values stay as they were (the spec
+// leaves those of enabled arrays indeterminate).
+template <typename Elements>
+void draw_elements(Context& ctx, GLenum mode, GLsizei count, Elements elements) {
+  VertexArrayState& va = ctx.vertex_array;
+  const CurrentState& cur = ctx.current;
+  VertexBatch& b = va.batch;
+  const glm::vec4 w1(0.0f, 0.0f, 0.0f, 1.0f);
+  b.clear();
+  gather<false>(va[kVertexArray], w1, w1, count, elements, b.position);
+  gather<true>(va[kNormalArray], cur.normal, glm::vec3(0.0f), count, elements, b.normal);
+  gather<true>(va[kColorArray], cur.color, w1, count, elements, b.color);
+  gather<false>(va[kTextureCoordArray], cur.texture_coords, w1, count, elements, b.texture_coords);
+  gather_edge_flags(va[kEdgeFlagArray], cur.edge_flag, count, elements, b.edge_flag);
+  geometry::draw(ctx, mode, b);
+}
+
+bool nothing_to_draw(const Context& ctx, GLsizei count) {
+  return count == 0 || !ctx.vertex_array[kVertexArray].enabled || !drawable(ctx.vertex_array);
+}
+
+// §2.8 errors of the draw commands; true when the draw may go on.
+bool validate_draw(Context& ctx, GLenum mode, GLsizei count) {
+  if (reject(ctx, !valid_mode(mode), GL_INVALID_ENUM)) return false;
+  return !reject(ctx, count < 0, GL_INVALID_VALUE);
+}
+
+void draw_arrays(Context& ctx, GLenum mode, GLint first, GLsizei count) {
+  if (nothing_to_draw(ctx, count)) return;
+  draw_elements(ctx, mode, count, Sequential{first});
+}
+
+void draw_indexed(Context& ctx, GLenum mode, GLsizei count, GLenum type, const void* indices) {
+  if (nothing_to_draw(ctx, count) || !indices) return;
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+      draw_elements(ctx, mode, count, Indexed<GLubyte>{static_cast<const GLubyte*>(indices)});
+      break;
+    case GL_UNSIGNED_SHORT:
+      draw_elements(ctx, mode, count, Indexed<GLushort>{static_cast<const GLushort*>(indices)});
+      break;
+    default:
+      draw_elements(ctx, mode, count, Indexed<GLuint>{static_cast<const GLuint*>(indices)});
+      break;
+  }
+}
+
+// Table 2.5: the interleaved formats. Sizes of 0 mean the array is disabled;
+// offsets and the stride s are in bytes (c = 4 ubytes = one float).
+struct InterleavedFormat {
+  GLenum format;
+  GLint st, sc, sv;
+  GLenum tc;
+  bool en;
+  int pc, pn, pv, s;
+};
+constexpr int f = sizeof(GLfloat), c4 = 4 * sizeof(GLubyte);
+constexpr InterleavedFormat kInterleavedFormats[] = {
+    {GL_V2F, 0, 0, 2, 0, false, 0, 0, 0, 2 * f},
+    {GL_V3F, 0, 0, 3, 0, false, 0, 0, 0, 3 * f},
+    {GL_C4UB_V2F, 0, 4, 2, GL_UNSIGNED_BYTE, false, 0, 0, c4, c4 + 2 * f},
+    {GL_C4UB_V3F, 0, 4, 3, GL_UNSIGNED_BYTE, false, 0, 0, c4, c4 + 3 * f},
+    {GL_C3F_V3F, 0, 3, 3, GL_FLOAT, false, 0, 0, 3 * f, 6 * f},
+    {GL_N3F_V3F, 0, 0, 3, 0, true, 0, 0, 3 * f, 6 * f},
+    {GL_C4F_N3F_V3F, 0, 4, 3, GL_FLOAT, true, 0, 4 * f, 7 * f, 10 * f},
+    {GL_T2F_V3F, 2, 0, 3, 0, false, 0, 0, 2 * f, 5 * f},
+    {GL_T4F_V4F, 4, 0, 4, 0, false, 0, 0, 4 * f, 8 * f},
+    {GL_T2F_C4UB_V3F, 2, 4, 3, GL_UNSIGNED_BYTE, false, 2 * f, 0, c4 + 2 * f, c4 + 5 * f},
+    {GL_T2F_C3F_V3F, 2, 3, 3, GL_FLOAT, false, 2 * f, 0, 5 * f, 8 * f},
+    {GL_T2F_N3F_V3F, 2, 0, 3, 0, true, 0, 2 * f, 5 * f, 8 * f},
+    {GL_T2F_C4F_N3F_V3F, 2, 4, 3, GL_FLOAT, true, 2 * f, 6 * f, 9 * f, 12 * f},
+    {GL_T4F_C4F_N3F_V4F, 4, 4, 4, GL_FLOAT, true, 4 * f, 8 * f, 11 * f, 15 * f},
+};
+
+const InterleavedFormat* find_format(GLenum format) {
+  for (const InterleavedFormat& fmt : kInterleavedFormats)
+    if (fmt.format == format) return &fmt;
+  return nullptr;
+}
+
+const uint8_t* offset(const uint8_t* p, int bytes) { return p ? p + bytes : nullptr; }
+
+void set_array(Context& ctx, ArrayKind kind, bool enabled, GLint size, GLenum type, GLsizei stride,
+               const uint8_t* pointer) {
+  ClientArray& a = ctx.vertex_array[kind];
+  a.enabled = enabled;
+  if (enabled) a = {true, size, type, stride, pointer};
+}
+
+void client_state(GLenum array, bool on) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  switch (array) {
+#define UTAHGL_CLIENT_ARRAY(name, kind, pointer_name) \
+  case name:                                          \
+    ctx->vertex_array[kind].enabled = on;             \
+    return;
+#include "state/client_arrays.inc"
+#undef UTAHGL_CLIENT_ARRAY
+    default: record_error(*ctx, GL_INVALID_ENUM);
+  }
+}
+
+}  // namespace
+}  // namespace utahgl::api
+
+using namespace utahgl;
+using namespace utahgl::api;
+
+UTAHGL_EXPORT void APIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride,
+                                            const void* pointer) {
+  set_pointer(kVertexArray, size, type, stride, pointer);
+}
+
+UTAHGL_EXPORT void APIENTRY glNormalPointer(GLenum type, GLsizei stride, const void* pointer) {
+  set_pointer(kNormalArray, 3, type, stride, pointer);
+}
+
+UTAHGL_EXPORT void APIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride,
+                                           const void* pointer) {
+  set_pointer(kColorArray, size, type, stride, pointer);
+}
+
+UTAHGL_EXPORT void APIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride,
+                                              const void* pointer) {
+  set_pointer(kTextureCoordArray, size, type, stride, pointer);
+}
+
+UTAHGL_EXPORT void APIENTRY glEdgeFlagPointer(GLsizei stride, const void* pointer) {
+  set_pointer(kEdgeFlagArray, 1, GL_UNSIGNED_BYTE, stride, pointer);
+}
+
+UTAHGL_EXPORT void APIENTRY glIndexPointer(GLenum type, GLsizei stride, const void* pointer) {
+  set_pointer(kIndexArray, 1, type, stride, pointer);
+}
+
+UTAHGL_EXPORT void APIENTRY glEnableClientState(GLenum array) { client_state(array, true); }
+UTAHGL_EXPORT void APIENTRY glDisableClientState(GLenum array) { client_state(array, false); }
+
+// §6.1.11: the array pointers.
+UTAHGL_EXPORT void APIENTRY glGetPointerv(GLenum pname, void** params) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  switch (pname) {
+#define UTAHGL_CLIENT_ARRAY(name, kind, pointer_name)                         \
+  case pointer_name:                                                          \
+    if (params) *params = const_cast<void*>(ctx->vertex_array[kind].pointer); \
+    return;
+#include "state/client_arrays.inc"
+#undef UTAHGL_CLIENT_ARRAY
+    default: record_error(*ctx, GL_INVALID_ENUM);
+  }
+}
+
+// §2.8: allowed between Begin and End.
+UTAHGL_EXPORT void APIENTRY glArrayElement(GLint i) {
+  UTAHGL_CONTEXT(ctx);
+  if (drawable(ctx->vertex_array)) array_element(ctx->vertex_array, i);
+}
+
+UTAHGL_EXPORT void APIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  if (!validate_draw(*ctx, mode, count)) return;
+  // Not in 1.5, but later specs and Mesa: a negative first is INVALID_VALUE.
+  if (reject(*ctx, first < 0, GL_INVALID_VALUE)) return;
+  draw_arrays(*ctx, mode, first, count);
+}
+
+UTAHGL_EXPORT void APIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type,
+                                           const void* indices) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  if (reject(*ctx, !valid_index_type(type), GL_INVALID_ENUM)) return;
+  if (!validate_draw(*ctx, mode, count)) return;
+  draw_indexed(*ctx, mode, count, type, indices);
+}
+
+// §2.8 (1.2): indices outside [start, end] are undefined; they are drawn.
+UTAHGL_EXPORT void APIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end,
+                                                GLsizei count, GLenum type, const void* indices) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  if (reject(*ctx, !valid_index_type(type), GL_INVALID_ENUM)) return;
+  if (!validate_draw(*ctx, mode, count)) return;
+  if (reject(*ctx, end < start, GL_INVALID_VALUE)) return;
+  draw_indexed(*ctx, mode, count, type, indices);
+}
+
+// §2.8 (1.4): as DrawArrays / DrawElements for each i < primcount.
+UTAHGL_EXPORT void APIENTRY glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count,
+                                              GLsizei drawcount) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  if (!validate_draw(*ctx, mode, drawcount) || !first || !count) return;
+  for (GLsizei i = 0; i < drawcount; ++i)
+    if (reject(*ctx, count[i] < 0 || first[i] < 0, GL_INVALID_VALUE)) return;
+  for (GLsizei i = 0; i < drawcount; ++i) draw_arrays(*ctx, mode, first[i], count[i]);
+}
+
+UTAHGL_EXPORT void APIENTRY glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type,
+                                                const void* const* indices, GLsizei drawcount) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  if (reject(*ctx, !valid_index_type(type), GL_INVALID_ENUM)) return;
+  if (!validate_draw(*ctx, mode, drawcount) || !count || !indices) return;
+  for (GLsizei i = 0; i < drawcount; ++i)
+    if (reject(*ctx, count[i] < 0, GL_INVALID_VALUE)) return;
+  for (GLsizei i = 0; i < drawcount; ++i) draw_indexed(*ctx, mode, count[i], type, indices[i]);
+}
+
+// §2.8, table 2.5: one call sets up the arrays of an interleaved format.
+UTAHGL_EXPORT void APIENTRY glInterleavedArrays(GLenum format, GLsizei stride,
+                                                const void* pointer) {
+  UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+  const InterleavedFormat* fmt = find_format(format);
+  if (reject(*ctx, !fmt, GL_INVALID_ENUM)) return;
+  if (reject(*ctx, stride < 0, GL_INVALID_VALUE)) return;
+  const GLsizei s = stride ? stride : fmt->s;
+  const auto* p = static_cast<const uint8_t*>(pointer);
+  ctx->vertex_array[kEdgeFlagArray].enabled = false;
+  ctx->vertex_array[kIndexArray].enabled = false;
+  set_array(*ctx, kTextureCoordArray, fmt->st > 0, fmt->st, GL_FLOAT, s, p);
+  set_array(*ctx, kColorArray, fmt->sc > 0, fmt->sc, fmt->tc, s, offset(p, fmt->pc));
+  set_array(*ctx, kNormalArray, fmt->en, 3, GL_FLOAT, s, offset(p, fmt->pn));
+  set_array(*ctx, kVertexArray, true, fmt->sv, GL_FLOAT, s, offset(p, fmt->pv));
+}
