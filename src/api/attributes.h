@@ -37,10 +37,7 @@ void color(const T* v) {
   for (int i = 0; i < N; ++i) c[i] = normalized(v[i]);
   ctx->current.color = c;
   // §2.14.3: with COLOR_MATERIAL the tracked material follows the colour.
-  if (ctx->lighting.color_material) {
-    apply_color_material(ctx->lighting, c);
-    ctx->dirty |= kDirtyLighting;
-  }
+  if (ctx->lighting.color_material) apply_color_material(ctx->lighting, c);
 }
 
 template <int N, typename T>

@@ -4,6 +4,7 @@
 
 #include <GL/gl.h>
 
+#include "state/clamp.h"
 #include "state/context.h"
 
 #define UTAHGL_EXPORT extern "C" __attribute__((visibility("default")))
@@ -28,12 +29,6 @@ namespace utahgl::api {
 inline bool reject(Context& ctx, bool failed, GLenum error) {
   if (failed) record_error(ctx, error);
   return failed;
-}
-
-// Clamps to [0, 1] for the clamped types (GLclampf, GLclampd); NaN becomes 0.
-template <typename T>
-T clamp01(T v) {
-  return v > T(0) ? (v < T(1) ? v : T(1)) : T(0);
 }
 
 }  // namespace utahgl::api

@@ -9,19 +9,16 @@ UTAHGL_EXPORT void APIENTRY glDepthFunc(GLenum func) {
   UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
   if (reject(*ctx, func < GL_NEVER || func > GL_ALWAYS, GL_INVALID_ENUM)) return;
   ctx->depth.depth_func = func;
-  ctx->dirty |= kDirtyFragment;
 }
 
 UTAHGL_EXPORT void APIENTRY glDepthMask(GLboolean flag) {
   UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
   ctx->depth.depth_writemask = flag != GL_FALSE;
-  ctx->dirty |= kDirtyFragment;
 }
 
 UTAHGL_EXPORT void APIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
   UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
   ctx->color_buffer.color_writemask = {r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE};
-  ctx->dirty |= kDirtyFragment;
 }
 
 UTAHGL_EXPORT void APIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {

@@ -1,9 +1,9 @@
 // §2.14: lighting, materials, colour material and the shade model.
-#include <cmath>
 #include <glm/mat3x3.hpp>
 #include <type_traits>
 
 #include "api/entry.h"
+#include "api/get_conversion.h"
 #include "api/variants.h"
 #include "state/color_material.h"
 
@@ -63,7 +63,6 @@ void light(GLenum name, GLenum pname, const T* v) {
     }
     default: record_error(*ctx, GL_INVALID_ENUM); return;
   }
-  ctx->dirty |= kDirtyLighting;
 }
 
 // The scalar forms take only the scalar parameters.
@@ -97,7 +96,6 @@ void light_model(GLenum pname, const T* v) {
     }
     default: record_error(*ctx, GL_INVALID_ENUM); return;
   }
-  ctx->dirty |= kDirtyLighting;
 }
 
 template <typename T>
@@ -172,7 +170,6 @@ void material(GLenum face, GLenum pname, const T* v) {
     m = scratch;
   }
   if (ctx->begin_end.inside) record_change(ctx->begin_end.batch, ctx->lighting.material);
-  ctx->dirty |= kDirtyLighting;
 }
 
 template <typename T>
@@ -182,19 +179,11 @@ void material_scalar(GLenum face, GLenum pname, T param) {
   material(face, pname, &param);
 }
 
-// §6.1.2: colours returned as integers map [-1, 1] onto the whole int range.
-GLint color_to_int(float c) {
-  const double v = (4294967295.0 * c - 1.0) / 2.0;
-  if (v >= 2147483647.0) return 2147483647;
-  if (v <= -2147483648.0) return -2147483647 - 1;
-  return static_cast<GLint>(v);
-}
-
 template <typename T>
 void put(T* out, const float* v, int n, bool color) {
   for (int i = 0; i < n; ++i) {
     if constexpr (std::is_same_v<T, GLint>)
-      out[i] = color ? color_to_int(v[i]) : static_cast<GLint>(std::lround(v[i]));
+      out[i] = color ? normalized_to_int(v[i]) : rounded_to_int(v[i]);
     else
       out[i] = v[i];
   }
@@ -276,12 +265,10 @@ UTAHGL_EXPORT void APIENTRY glColorMaterial(GLenum face, GLenum mode) {
   l.color_material_face = face;
   l.color_material_parameter = mode;
   if (l.color_material) apply_color_material(l, ctx->current.color);
-  ctx->dirty |= kDirtyLighting;
 }
 
 UTAHGL_EXPORT void APIENTRY glShadeModel(GLenum mode) {
   UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
   if (reject(*ctx, mode != GL_FLAT && mode != GL_SMOOTH, GL_INVALID_ENUM)) return;
   ctx->lighting.shade_model = mode;
-  ctx->dirty |= kDirtyLighting;
 }

@@ -144,11 +144,9 @@ UTAHGL_EXPORT void APIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei 
   if (reject(*ctx, width < 0 || height < 0, GL_INVALID_VALUE)) return;
   ctx->transform.viewport = {x, y, std::min(width, kMaxViewportDim),
                              std::min(height, kMaxViewportDim)};
-  ctx->dirty |= kDirtyViewport;
 }
 
 UTAHGL_EXPORT void APIENTRY glDepthRange(GLclampd n, GLclampd f) {
   UTAHGL_CONTEXT_OUTSIDE_BEGIN_END(ctx);
   ctx->transform.depth_range = {clamp01(n), clamp01(f)};
-  ctx->dirty |= kDirtyViewport;
 }

@@ -1,10 +1,10 @@
 // §6.1: state queries, enables, errors, strings, hints, Flush and Finish.
 #include <array>
-#include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
 #include "api/entry.h"
+#include "api/get_conversion.h"
 #include "framebuffer/framebuffer.h"
 #include "state/color_material.h"
 
@@ -47,9 +47,9 @@ int alpha_bits(const Context& c) {
 
 bool capability(const Context& c, GLenum cap, bool& on) {
   switch (cap) {
-#define UTAHGL_CAP(name, field, dirty) \
-  case name:                           \
-    on = c.field;                      \
+#define UTAHGL_CAP(name, field) \
+  case name:                    \
+    on = c.field;               \
     return true;
 #include "state/capabilities.inc"
 #undef UTAHGL_CAP
@@ -84,21 +84,12 @@ bool lookup(const Context& c, GLenum pname, Value& out) {
 }
 
 // §6.1.2: the conversions between the queried type and the stored one.
-GLint to_int(const Value& val, double x) {
-  if (val.kind == kNormalized) {
-    const double m = (4294967295.0 * x - 1.0) / 2.0;
-    return m >= 2147483647.0 ? 2147483647 : m <= -2147483648.0 ? -2147483647 - 1 : GLint(m);
-  }
-  const double r = std::nearbyint(x);
-  return r >= 2147483647.0 ? 2147483647 : r <= -2147483648.0 ? -2147483647 - 1 : GLint(r);
-}
-
 template <typename T>
 T convert(const Value& val, double x) {
   if constexpr (std::is_same_v<T, GLboolean>)
     return x != 0.0 ? GL_TRUE : GL_FALSE;
   else if constexpr (std::is_same_v<T, GLint>)
-    return to_int(val, x);
+    return val.kind == kNormalized ? normalized_to_int(x) : rounded_to_int(x);
   else
     return static_cast<T>(x);
 }
@@ -114,10 +105,9 @@ void get(GLenum pname, T* params) {
 
 bool set_capability(Context& ctx, GLenum cap, bool on) {
   switch (cap) {
-#define UTAHGL_CAP(name, field, dirty_bits) \
-  case name:                                \
-    ctx.field = on;                         \
-    ctx.dirty |= dirty_bits;                \
+#define UTAHGL_CAP(name, field) \
+  case name:                    \
+    ctx.field = on;             \
     return true;
 #include "state/capabilities.inc"
 #undef UTAHGL_CAP

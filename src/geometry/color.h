@@ -3,10 +3,11 @@
 
 #include <glm/vec4.hpp>
 
+#include "state/clamp.h"
+
 namespace utahgl::geometry {
 
-// NaN becomes 0, so no undefined value reaches rasterization.
-inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+using utahgl::clamp01;
 
 inline glm::vec4 clamp01(const glm::vec4& c) {
   return {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(c.a)};

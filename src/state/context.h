@@ -158,12 +158,10 @@ struct BeginEndState {
   VertexBatch batch;
 };
 
-// Dirty bits for lazily derived state.
+// Dirty bits for lazily derived state (DerivedState); the per-draw setup of
+// lighting and rasterization is cheap enough to build on every draw.
 enum Dirty : uint32_t {
   kDirtyMatrices = 1u << 0,
-  kDirtyLighting = 1u << 1,
-  kDirtyViewport = 1u << 2,
-  kDirtyFragment = 1u << 3,
   kDirtyAll = ~0u,
 };
 

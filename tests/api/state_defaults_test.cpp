@@ -202,26 +202,9 @@ TEST_F(ApiStateDefaults, VertexArrays) {
     glDisable(a);
     EXPECT_GL_ERROR(GL_INVALID_ENUM);
   }
-  EXPECT_EQ(GetInt(GL_VERTEX_ARRAY_SIZE), 4);
-  EXPECT_EQ(GetInt(GL_VERTEX_ARRAY_TYPE), GL_FLOAT);
-  EXPECT_EQ(GetInt(GL_VERTEX_ARRAY_STRIDE), 0);
-  EXPECT_EQ(GetInt(GL_NORMAL_ARRAY_TYPE), GL_FLOAT);
-  EXPECT_EQ(GetInt(GL_NORMAL_ARRAY_STRIDE), 0);
-  EXPECT_EQ(GetInt(GL_COLOR_ARRAY_SIZE), 4);
-  EXPECT_EQ(GetInt(GL_COLOR_ARRAY_TYPE), GL_FLOAT);
-  EXPECT_EQ(GetInt(GL_COLOR_ARRAY_STRIDE), 0);
-  EXPECT_EQ(GetInt(GL_TEXTURE_COORD_ARRAY_SIZE), 4);
-  EXPECT_EQ(GetInt(GL_TEXTURE_COORD_ARRAY_TYPE), GL_FLOAT);
-  EXPECT_EQ(GetInt(GL_TEXTURE_COORD_ARRAY_STRIDE), 0);
-  EXPECT_EQ(GetInt(GL_EDGE_FLAG_ARRAY_STRIDE), 0);
-  EXPECT_EQ(GetInt(GL_INDEX_ARRAY_TYPE), GL_FLOAT);
-  EXPECT_EQ(GetInt(GL_INDEX_ARRAY_STRIDE), 0);
-  EXPECT_GL_ERROR(GL_NO_ERROR);
+  // Sizes, types and strides: ApiArrays.Defaults.
 }
 
-// The other capabilities of GL 1.5 (fog, texturing, blending, ...): glIsEnabled
-// must accept each one (§6.1.1, tables 6.6-6.29) and report it disabled, even
-// where the feature is not implemented yet; MULTISAMPLE starts TRUE (table 6.29).
 // The capabilities of GL 1.5 whose features are not implemented yet: until
 // they are, glIsEnabled names them an unknown enum (README support matrix);
 // each issue that implements one moves it to the capability table.

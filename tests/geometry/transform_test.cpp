@@ -21,9 +21,9 @@ TEST(Derived, ModelviewProjectionAndDirtyBit) {
   Context ctx;
   ctx.transform.modelview.top() = glm::translate(glm::mat4(1.0f), {1, 2, 3});
   ctx.transform.projection.top() = glm::scale(glm::mat4(1.0f), {2, 2, 2});
-  ctx.dirty = kDirtyMatrices | kDirtyLighting;
+  ctx.dirty = kDirtyAll;
   update_derived_state(ctx);
-  EXPECT_EQ(ctx.dirty, uint32_t{kDirtyLighting});
+  EXPECT_EQ(ctx.dirty, kDirtyAll & ~kDirtyMatrices);  // only its own bit is cleared
   const glm::vec4 p = ctx.derived.modelview_projection * glm::vec4(1, 1, 1, 1);
   EXPECT_EQ(p, glm::vec4(4, 6, 8, 1));
 
