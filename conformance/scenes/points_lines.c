@@ -329,6 +329,142 @@ static void draw_points_lines_state(void) {
   glEnd();
 }
 
+/* --- antialiased points and lines (§3.3, §3.4.2) ----------------------------------------- */
+/* Smooth primitives blend as applications draw them: alpha times coverage over the frame. */
+static void smooth_blend(void) {
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+static void flat_segment(float x0, float y0, float x1, float y1) {
+  glBegin(GL_LINES);
+  glVertex2f(x0, y0);
+  glVertex2f(x1, y1);
+  glEnd();
+}
+
+/* --- line_smooth_widths ------------------------------------------------------------------ */
+/* Widths 1, 1.5, 2, 3, 4.5 and 7 on segments at 0, 90, 27, 45 and 72 degrees whose ends sit on
+ * pixel centres, corners and in between; each segment has one colour (§3.4.2). */
+static void draw_line_smooth_widths(void) {
+  static const float widths[] = {1.0f, 1.5f, 2.0f, 3.0f, 4.5f, 7.0f};
+  window_frame();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_LINE_SMOOTH);
+  smooth_blend();
+  for (int i = 0; i < 6; ++i) {
+    const float x = 8.0f + 40.0f * (float)i, f = 0.25f * (float)(i % 4);
+    glLineWidth(widths[i]);
+    glColor4f(1.0f, 0.9f, 0.3f, 1.0f);
+    flat_segment(x + f, 10.5f, x + 28.0f, 10.5f + f); /* flat */
+    glColor4f(0.4f, 1.0f, 0.7f, 1.0f);
+    flat_segment(x + 2.5f + f, 24.0f, x + 2.5f, 60.0f); /* vertical */
+    glColor4f(1.0f, 0.5f, 0.9f, 0.8f);
+    flat_segment(x + 8.0f, 24.0f + f, x + 30.0f, 35.3f); /* 27 degrees */
+    glColor4f(0.6f, 0.8f, 1.0f, 1.0f);
+    flat_segment(x + 30.0f, 40.0f, x + 10.0f + f, 60.0f); /* 45 degrees, backwards */
+    glColor4f(1.0f, 1.0f, 1.0f, 0.6f);
+    flat_segment(x + 4.2f, 66.0f, x + 14.0f + f, 96.0f); /* 72 degrees */
+  }
+}
+
+/* --- line_smooth_short ------------------------------------------------------------------ */
+/* Smooth segments shorter than a pixel, widths 1 and 3, along the axes and slanted: the
+ * rectangle is that short, and its area in each pixel square is the coverage (§3.4.2). */
+static void draw_line_smooth_short(void) {
+  window_frame();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_LINE_SMOOTH);
+  smooth_blend();
+  glColor4f(1.0f, 0.9f, 0.3f, 1.0f);
+  for (int i = 0; i < 8; ++i) {
+    const float x = 6.5f + 7.0f * (float)i, d = 0.1f + 0.1f * (float)i;
+    glLineWidth(1.0f);
+    flat_segment(x, 8.0f, x, 8.0f + d);
+    flat_segment(x - 0.3f, 20.5f, x - 0.3f + d, 20.5f);
+    flat_segment(x, 30.2f, x + 0.7f * d, 30.2f + 0.7f * d);
+    glLineWidth(3.0f);
+    flat_segment(x, 44.0f, x + d, 44.25f);
+  }
+}
+
+/* --- line_smooth_stipple ----------------------------------------------------------------- */
+/* Stippled smooth lines along the axes, widths 1 and 3, factors 1 and 2, strips whose counter
+ * runs on (§3.4.2: each 1-pixel rectangle is kept or dropped by the pattern). */
+static void draw_line_smooth_stipple(void) {
+  window_frame();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_LINE_SMOOTH);
+  glEnable(GL_LINE_STIPPLE);
+  smooth_blend();
+  glColor4f(1.0f, 0.9f, 0.4f, 1.0f);
+  for (int i = 0; i < 2; ++i) {
+    glLineWidth(i == 0 ? 1.0f : 3.0f);
+    glLineStipple(1 + i, 0x3f0f);
+    const float y = 10.0f + 50.0f * (float)i;
+    flat_segment(4.0f, y, 120.0f, y);
+    flat_segment(4.5f, y + 10.5f, 120.25f, y + 10.5f);
+    flat_segment(124.5f - 100.0f * (float)i, 6.0f, 124.5f - 100.0f * (float)i, 100.0f);
+    glBegin(GL_LINE_STRIP);
+    glVertex2f(10.0f, y + 24.0f);
+    glVertex2f(50.0f, y + 24.0f);
+    glVertex2f(50.0f, y + 40.0f);
+    glVertex2f(110.0f, y + 40.0f);
+    glEnd();
+  }
+}
+
+/* --- line_smooth_depth ------------------------------------------------------------------- */
+/* Smooth lines through a depth-tested quad that hides the far half of each (§3.4.2, §4.1.6):
+ * depth comes from t of equation 3.6 like colour. */
+static void draw_line_smooth_depth(void) {
+  window_frame();
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glColor3f(0.3f, 0.6f, 0.3f);
+  glBegin(GL_QUADS);
+  glVertex3f(32.0f, 16.0f, 0.0f);
+  glVertex3f(96.0f, 16.0f, 0.0f);
+  glVertex3f(96.0f, 112.0f, 0.0f);
+  glVertex3f(32.0f, 112.0f, 0.0f);
+  glEnd();
+  glEnable(GL_LINE_SMOOTH);
+  smooth_blend();
+  /* Each segment meets the quad's depth at its midpoint, x = 64, a pixel edge. */
+  for (int i = 0; i < 6; ++i) {
+    glLineWidth(1.0f + (float)i);
+    glColor4f(1.0f, 0.8f - 0.1f * (float)i, 0.3f, 1.0f);
+    const float y = 20.0f + 16.0f * (float)i;
+    glBegin(GL_LINES);
+    glVertex3f(8.0f, y, -0.75f);
+    glVertex3f(120.0f, y + 6.0f, 0.75f);
+    glEnd();
+  }
+}
+
+/* --- point_smooth_sizes ------------------------------------------------------------------ */
+/* Smooth point sizes 1-10 and 1.5, 2.5, 3.7, 6.3, 14, 20 at centres, corners and in between:
+ * each fragment's coverage is the area of the disc within its square (§3.3). */
+static void draw_point_smooth_sizes(void) {
+  static const float sizes[] = {1.0f, 2.0f,  3.0f, 4.0f, 5.0f, 6.0f, 7.0f,  8.0f,
+                                9.0f, 10.0f, 1.5f, 2.5f, 3.7f, 6.3f, 14.0f, 20.0f};
+  window_frame();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_POINT_SMOOTH);
+  smooth_blend();
+  for (int i = 0; i < 16; ++i) {
+    const float x = 12.0f + 24.0f * (float)(i % 8), y = 16.0f + 32.0f * (float)(i / 8);
+    const float f = 0.25f * (float)(i % 3);
+    glPointSize(sizes[i]);
+    glBegin(GL_POINTS);
+    glColor4f(1.0f, 0.9f, 0.4f, 1.0f);
+    glVertex2f(x + f, y + f);
+    glColor4f(0.5f, 1.0f, 0.8f, 0.6f);
+    glVertex2f(x + 0.5f, y + 16.5f);
+    glEnd();
+  }
+}
+
 #define SCENE(nm, w, h, fn, desc)                                                                \
   {                                                                                              \
     .name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, .draw = fn, \
@@ -373,5 +509,47 @@ const scene points_lines_scenes[] = {
     SCENE("points_lines_state", 128, 128, draw_points_lines_state,
           "Point size, line width and stipple in a display list, restored by glPopAttrib of "
           "POINT_BIT | LINE_BIT and of ENABLE_BIT (§5.4, §6.1.14)."),
+    SCENE("line_smooth_widths", 256, 128, draw_line_smooth_widths,
+          "Antialiased lines of widths 1-7 at five angles, blended: the coverage of the "
+          "width-wide rectangle times alpha (§3.4.2, §3.11)."),
+    {.name = "line_smooth_short",
+     .description = "Antialiased segments 0.1-0.8 pixels long, widths 1 and 3: the coverage is "
+                    "the area of the short rectangle in each pixel square (§3.4.2).",
+     .width = 64,
+     .height = 64,
+     .format = OSMESA_RGBA,
+     .draw = draw_line_smooth_short,
+     .deviation =
+         "Mesa 22.3's aaline stage scales the along-line coverage of segments shorter "
+         "than a pixel to a tent L (1 - |s| / (L / 2 + 1/2)) around their midpoint; the "
+         "rectangle's area in the pixel square is L wherever the square holds it whole "
+         "(a vertical 0.6-pixel segment through a pixel: alpha 153 by §3.4.2, 115 on Mesa).",
+     .clear = SCENE_BG},
+    SCENE("line_smooth_stipple", 128, 128, draw_line_smooth_stipple,
+          "Stippled antialiased lines along the axes, widths 1 and 3: the pattern keeps or "
+          "drops each 1-pixel rectangle, the counter runs on through a strip (§3.4.2)."),
+    {.name = "line_smooth_depth",
+     .description = "Antialiased lines of widths 1-6 half hidden by a depth-tested quad: depth "
+                    "interpolated along the segment (§3.4.2, §4.1.6).",
+     .width = 128,
+     .height = 128,
+     .format = OSMESA_RGBA,
+     .depth_bits = 24,
+     .draw = draw_line_smooth_depth,
+     .clear = SCENE_BG},
+    {.name = "point_smooth_sizes",
+     .description = "Antialiased point sizes 1-10, 1.5-20 at centres, corners and between, "
+                    "blended: coverage is the disc's area within each pixel square (§3.3).",
+     .width = 200,
+     .height = 72,
+     .format = OSMESA_RGBA,
+     .draw = draw_point_smooth_sizes,
+     .deviation = "Mesa 22.3's aapoint fragment code selects its coverage ramp the wrong way "
+                  "round: (1 - d^2) / (1 - k) where d^2 <= k (above 1 inside the inner radius: a "
+                  "size-4 point of alpha 0.5 writes alpha 149 at its centre) and 1 in the outer "
+                  "ring, so its points are hard discs over the centres within max(size / 2, 1). "
+                  "§3.3 takes the disc's area in each pixel square as the coverage, in [0, 1] "
+                  "(§3.2).",
+     .clear = SCENE_BG},
 };
 const int points_lines_scene_count = sizeof points_lines_scenes / sizeof points_lines_scenes[0];

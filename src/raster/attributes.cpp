@@ -24,6 +24,16 @@ fragment::Plane axis_plane(double sa, double sb, double fa, double fb, bool x_ax
 
 fragment::Plane constant(double value) { return {value, 0.0, 0.0}; }
 
+// a(p) = fa + t (fb - fa) with t = ((p - a) · d) / |d|², d = b - a.
+struct SegmentSolver {
+  double ax, ay, tx, ty;  // t = tx (x - ax) + ty (y - ay)
+
+  fragment::Plane plane(double fa, double fb) const {
+    const double dadx = (fb - fa) * tx, dady = (fb - fa) * ty;
+    return {fa - dadx * ax - dady * ay, dadx, dady};
+  }
+};
+
 }  // namespace
 
 fragment::Attributes triangle_attributes(const double (&x)[3], const double (&y)[3],
@@ -63,6 +73,23 @@ fragment::Attributes line_attributes(const Vertex& a, const Vertex& b, bool x_ma
   }
   for (int k = 0; k < 4; ++k) {
     out.color_over_w[k] = plane(double{a.color[k]} * a.inv_w, double{b.color[k]} * b.inv_w);
+  }
+  return out;
+}
+
+fragment::Attributes segment_attributes(const Vertex& a, const Vertex& b, bool secondary) {
+  const double dx = double{b.x} - a.x, dy = double{b.y} - a.y, length2 = dx * dx + dy * dy;
+  const SegmentSolver s{a.x, a.y, dx / length2, dy / length2};
+  fragment::Attributes out;
+  out.z = s.plane(a.z, b.z);
+  out.inv_w = s.plane(a.inv_w, b.inv_w);
+  out.fog_over_w = s.plane(double{a.fog} * a.inv_w, double{b.fog} * b.inv_w);
+  for (int k = 0; secondary && k < 3; ++k) {
+    out.secondary_over_w[k] =
+        s.plane(double{a.secondary_color[k]} * a.inv_w, double{b.secondary_color[k]} * b.inv_w);
+  }
+  for (int k = 0; k < 4; ++k) {
+    out.color_over_w[k] = s.plane(double{a.color[k]} * a.inv_w, double{b.color[k]} * b.inv_w);
   }
   return out;
 }

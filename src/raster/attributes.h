@@ -16,6 +16,10 @@ fragment::Attributes triangle_attributes(const double (&x)[3], const double (&y)
 fragment::Attributes line_attributes(const Vertex& a, const Vertex& b, bool x_major,
                                      bool secondary);
 
+// §3.4.2 antialiased lines: attributes vary with t of equation 3.6, the
+// projection of the fragment centre onto the segment (a ≠ b).
+fragment::Attributes segment_attributes(const Vertex& a, const Vertex& b, bool secondary);
+
 // §3.3: a point has its vertex's attributes throughout.
 fragment::Attributes point_attributes(const Vertex& v);
 

@@ -40,6 +40,9 @@ struct DrawState {
   int framebuffer_height = 0;  // lines mirror into llvmpipe's top-down frame
   bool color_sum = false;      // §3.9: the secondary colour is interpolated and added
   int line_width = 1;          // §3.4.2: rounded and clamped to the supported range
+  // §3.3, §3.4.2: antialiasing; smooth widths are clamped, not rounded.
+  bool point_smooth = false, line_smooth = false;
+  float smooth_line_width = 1.0f;
   LineStipple line_stipple;
   int subpixel_shift_x = 0;  // test hook, in 1/256 pixel (Context)
   int subpixel_shift_y = 0;

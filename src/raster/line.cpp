@@ -9,6 +9,7 @@
 #include "raster/attributes.h"
 #include "raster/coverage.h"
 #include "raster/draw_state.h"
+#include "raster/smooth.h"
 
 namespace utahgl::raster {
 namespace {
@@ -222,6 +223,10 @@ bool in_range(const Vertex& v) {
 }  // namespace
 
 void line(const DrawState& ds, const Vertex& a, const Vertex& b) {
+  if (ds.line_smooth) {
+    smooth_line(ds, a, b);
+    return;
+  }
   if (!in_range(a) || !in_range(b)) return;  // also drops NaN
   const float height = static_cast<float>(ds.framebuffer_height);
   const TopDownPoint v1{a.x, height - a.y}, v2{b.x, height - b.y};

@@ -6,6 +6,7 @@
 #include "raster/attributes.h"
 #include "raster/coverage.h"
 #include "raster/draw_state.h"
+#include "raster/smooth.h"
 
 namespace utahgl::raster {
 namespace {
@@ -28,6 +29,10 @@ int64_t first_pixel(int64_t p, int64_t width) {
 }  // namespace
 
 void point(const DrawState& ds, const Vertex& a) {
+  if (ds.point_smooth) {
+    smooth_point(ds, a);
+    return;
+  }
   if (!(std::fabs(a.x) <= kMaxCoordinate && std::fabs(a.y) <= kMaxCoordinate)) return;
   if (!(a.point_size > 0.0f)) return;
   // Found as llvmpipe's legacy points do in its top-down frame: snap with

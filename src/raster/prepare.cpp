@@ -107,9 +107,17 @@ int line_width(const LineState& l) {
   return static_cast<int>(std::lround(std::clamp(l.line_width, kMinLineWidth, kMaxLineWidth)));
 }
 
+// §3.4.2: the smooth width clamped to SMOOTH_LINE_WIDTH_RANGE (NaN as 1).
+float smooth_line_width(const LineState& l) {
+  return l.line_width >= kMinLineWidth ? std::min(l.line_width, kMaxLineWidth) : kMinLineWidth;
+}
+
 DrawState build(Context& ctx) {
   DrawState ds;
   ds.line_width = line_width(ctx.line);
+  ds.point_smooth = ctx.point.point_smooth;
+  ds.line_smooth = ctx.line.line_smooth;
+  ds.smooth_line_width = smooth_line_width(ctx.line);
   ds.line_stipple.enabled = ctx.line.line_stipple;
   ds.line_stipple.pattern = ctx.line.line_stipple_pattern;
   ds.line_stipple.factor = ctx.line.line_stipple_repeat;

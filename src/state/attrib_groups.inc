@@ -37,7 +37,8 @@ UTAHGL_ATTRIB(GL_LIGHTING_BIT, lighting.color_material_parameter)
 UTAHGL_ATTRIB(GL_LIGHTING_BIT, lighting.shade_model)
 UTAHGL_ATTRIB(GL_FOG_BIT, lighting.color_sum)
 
-// Table 6.12: points and lines, whole structs (LINE_STIPPLE is also an enable).
+// Table 6.12: points and lines, whole structs (POINT_SMOOTH, LINE_SMOOTH and LINE_STIPPLE
+// are also enables).
 UTAHGL_ATTRIB(GL_POINT_BIT, point)
 UTAHGL_ATTRIB(GL_LINE_BIT, line)
 

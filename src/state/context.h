@@ -170,6 +170,7 @@ struct PointState {
   float point_size_max = kMaxPointSize;
   float point_fade_threshold_size = 1.0f;
   glm::vec3 point_distance_attenuation{1.0f, 0.0f, 0.0f};  // a, b, c of §3.3
+  bool point_smooth = false;  // §3.3: antialiased points (also an enable)
 };
 
 // Table 6.12: lines (§3.4).
@@ -178,6 +179,7 @@ struct LineState {
   bool line_stipple = false;
   GLushort line_stipple_pattern = 0xffff;
   GLint line_stipple_repeat = 1;
+  bool line_smooth = false;  // §3.4.2: antialiased lines (also an enable)
 };
 
 // Tables 6.16-6.17: depth test and framebuffer control.

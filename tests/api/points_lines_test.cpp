@@ -3,6 +3,8 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "api/gl_test.h"
@@ -139,6 +141,66 @@ TEST_F(ApiPointsLines, AttributeGroupsAndLists) {
   EXPECT_EQ(GetFloats(GL_LINE_STIPPLE_PATTERN, 1), std::vector<float>{0x0ff0});
 }
 
+// §3.3, §3.4.2: POINT_SMOOTH and LINE_SMOOTH are enables of their attribute
+// groups and of ENABLE_BIT; table 6.30 gives the smooth ranges.
+TEST_F(ApiPointsLines, SmoothEnables) {
+  for (const GLenum cap : {GL_POINT_SMOOTH, GL_LINE_SMOOTH}) {
+    SCOPED_TRACE(cap);
+    EXPECT_EQ(glIsEnabled(cap), GL_FALSE);
+    glEnable(cap);
+    EXPECT_EQ(glIsEnabled(cap), GL_TRUE);
+    GLboolean b = GL_FALSE;
+    glGetBooleanv(cap, &b);
+    EXPECT_EQ(b, GL_TRUE);
+    glDisable(cap);
+    EXPECT_EQ(glIsEnabled(cap), GL_FALSE);
+    // Inside Begin/End the call fails and changes nothing.
+    glBegin(GL_POINTS);
+    glEnable(cap);
+    glEnd();
+    EXPECT_GL_ERROR(GL_INVALID_OPERATION);
+    EXPECT_EQ(glIsEnabled(cap), GL_FALSE);
+  }
+  EXPECT_EQ(GetFloats(GL_SMOOTH_POINT_SIZE_RANGE, 2), (std::vector<float>{1.0f, 255.0f}));
+  EXPECT_EQ(GetFloats(GL_SMOOTH_POINT_SIZE_GRANULARITY, 1), std::vector<float>{0.1f});
+  EXPECT_EQ(GetFloats(GL_SMOOTH_LINE_WIDTH_RANGE, 2), (std::vector<float>{1.0f, 255.0f}));
+  EXPECT_EQ(GetFloats(GL_SMOOTH_LINE_WIDTH_GRANULARITY, 1), std::vector<float>{0.1f});
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
+TEST_F(ApiPointsLines, SmoothEnablesInAttributeGroups) {
+  const std::pair<GLbitfield, GLenum> groups[] = {{GL_POINT_BIT, GL_POINT_SMOOTH},
+                                                  {GL_LINE_BIT, GL_LINE_SMOOTH},
+                                                  {GL_ENABLE_BIT, GL_POINT_SMOOTH},
+                                                  {GL_ENABLE_BIT, GL_LINE_SMOOTH}};
+  for (const auto& [bit, cap] : groups) {
+    SCOPED_TRACE(cap);
+    glPushAttrib(bit);
+    glEnable(cap);
+    glPopAttrib();
+    EXPECT_EQ(glIsEnabled(cap), GL_FALSE);
+    glEnable(cap);
+    glPushAttrib(bit);
+    glDisable(cap);
+    glPopAttrib();
+    EXPECT_EQ(glIsEnabled(cap), GL_TRUE);
+    glDisable(cap);
+  }
+  // Another group leaves them alone.
+  glPushAttrib(GL_POLYGON_BIT);
+  glEnable(GL_LINE_SMOOTH);
+  glPopAttrib();
+  EXPECT_EQ(glIsEnabled(GL_LINE_SMOOTH), GL_TRUE);
+  // §5.4: recorded in lists.
+  glNewList(1, GL_COMPILE);
+  glEnable(GL_POINT_SMOOTH);
+  glEndList();
+  EXPECT_EQ(glIsEnabled(GL_POINT_SMOOTH), GL_FALSE);
+  glCallList(1);
+  EXPECT_EQ(glIsEnabled(GL_POINT_SMOOTH), GL_TRUE);
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
 // Rendering in window coordinates on the 32 x 32 buffer.
 class PointsLinesDrawing : public GLTest {
  protected:
@@ -224,6 +286,70 @@ TEST_F(PointsLinesDrawing, WidePointSquares) {
     EXPECT_TRUE(Drawn(p.x0, p.y0));
     EXPECT_TRUE(Drawn(p.x0 + p.w - 1, p.y0 + p.w - 1));
   }
+}
+
+// §3.4.2: a smooth line's fragments take the area of the width-wide rectangle
+// in their square as coverage, which multiplies alpha (§3.11).
+TEST_F(PointsLinesDrawing, SmoothLineCoverage) {
+  glEnable(GL_LINE_SMOOTH);
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+  Line(GL_LINES, {{4.0f, 10.0f}, {28.0f, 10.0f}});
+  // Rows 9 and 10 hold half of the rectangle each; none lies beyond.
+  for (int x = 4; x < 28; ++x) {
+    EXPECT_NEAR(Pixel(x, 9)[3], 128, 1) << x;
+    EXPECT_NEAR(Pixel(x, 10)[3], 128, 1) << x;
+    EXPECT_EQ(Pixel(x, 8)[3], 0) << x;
+    EXPECT_EQ(Pixel(x, 11)[3], 0) << x;
+  }
+  // Width 3 at y = 10.25 spans [8.75, 11.75]: rows 9-10 whole, 8 by 1/4, 11 by 3/4.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glLineWidth(3.0f);
+  Line(GL_LINES, {{4.0f, 10.25f}, {28.0f, 10.25f}});
+  EXPECT_NEAR(Pixel(16, 8)[3], 64, 1);
+  EXPECT_EQ(Pixel(16, 9)[3], 255);
+  EXPECT_EQ(Pixel(16, 10)[3], 255);
+  EXPECT_NEAR(Pixel(16, 11)[3], 191, 1);
+  EXPECT_EQ(Pixel(16, 12)[3], 0);
+  // The ends: half a pixel in, x = 4.0 ends at a pixel edge.
+  EXPECT_EQ(Pixel(3, 10)[3], 0);
+  EXPECT_EQ(Pixel(4, 10)[3], 255);
+}
+
+// §3.4.2: the stipple keeps or drops each 1-pixel rectangle from the start.
+TEST_F(PointsLinesDrawing, SmoothLineStipple) {
+  glEnable(GL_LINE_SMOOTH);
+  glEnable(GL_LINE_STIPPLE);
+  glLineStipple(1, 0x00ff);
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+  Line(GL_LINES, {{0.0f, 10.5f}, {24.0f, 10.5f}});
+  std::string row;
+  for (int x = 0; x < 24; ++x) row += Pixel(x, 10)[3] == 255 ? '#' : Drawn(x, 10) ? '+' : '.';
+  EXPECT_EQ(row, "########.......+########");
+}
+
+// §3.3: a smooth point's fragments cover the pixel squares its disc meets with
+// the area they share: squares inside the disc fully, the total its area
+// wherever the point lies (§3.2, rule 3).
+TEST_F(PointsLinesDrawing, SmoothPointCoverage) {
+  glEnable(GL_POINT_SMOOTH);
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+  glPointSize(6.0f);
+  for (const auto& [x, y] : {std::pair{16.0f, 16.0f}, {16.3f, 15.8f}, {10.5f, 20.5f}}) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    Line(GL_POINTS, {{x, y}});
+    SCOPED_TRACE(x);
+    double total = 0.0;
+    for (int j = 0; j < kHeight; ++j)
+      for (int i = 0; i < kWidth; ++i) total += Pixel(i, j)[3] / 255.0;
+    EXPECT_NEAR(total, 9.0 * M_PI, 0.1);
+    EXPECT_EQ(Pixel(static_cast<int>(x), static_cast<int>(y))[3], 255);
+    EXPECT_EQ(Pixel(static_cast<int>(x) + 4, static_cast<int>(y))[3], 0);
+  }
+  // Nothing for NaN or infinite positions.
+  glClear(GL_COLOR_BUFFER_BIT);
+  Line(GL_POINTS, {{std::numeric_limits<float>::quiet_NaN(), 3.0f},
+                   {std::numeric_limits<float>::infinity(), 3.0f}});
+  EXPECT_EQ(Count(), 0);
 }
 
 // §3.3: the derived size, size / sqrt(a + b d + c d^2) clamped to [min, max].

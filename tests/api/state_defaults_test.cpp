@@ -214,8 +214,6 @@ TEST_F(ApiStateDefaults, NotYetImplementedCapabilitiesAreUnknownEnums) {
   { c, #c }
   const std::pair<GLenum, const char*> caps[] = {
       UTAHGL_CAP(GL_INDEX_LOGIC_OP),
-      UTAHGL_CAP(GL_LINE_SMOOTH),
-      UTAHGL_CAP(GL_POINT_SMOOTH),
       UTAHGL_CAP(GL_POLYGON_SMOOTH),
       UTAHGL_CAP(GL_TEXTURE_1D),
       UTAHGL_CAP(GL_TEXTURE_2D),
