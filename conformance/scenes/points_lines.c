@@ -368,6 +368,39 @@ static void draw_line_smooth_widths(void) {
   }
 }
 
+/* --- line_smooth_colors ----------------------------------------------------------------- */
+/* Long smooth segments whose colour and alpha run from end to end, widths 1, 2.5 and 4, and a
+ * smooth line strip: the data follow t of equation 3.6 along the segment (§3.4.2). */
+static void draw_line_smooth_colors(void) {
+  window_frame();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_LINE_SMOOTH);
+  smooth_blend();
+  for (int i = 0; i < 3; ++i) {
+    const float y = 12.0f + 30.0f * (float)i;
+    glLineWidth(i == 0 ? 1.0f : i == 1 ? 2.5f : 4.0f);
+    glBegin(GL_LINES);
+    glColor4f(1.0f, 0.1f, 0.2f, 1.0f);
+    glVertex2f(6.0f, y);
+    glColor4f(0.2f, 1.0f, 0.9f, 0.4f);
+    glVertex2f(122.0f, y + 20.3f);
+    glColor4f(0.9f, 0.9f, 0.1f, 0.5f);
+    glVertex2f(124.0f + 40.0f * (float)i, 4.0f);
+    glColor4f(0.1f, 0.3f, 1.0f, 1.0f);
+    glVertex2f(150.0f + 40.0f * (float)i, 120.0f);
+    glEnd();
+  }
+  glLineWidth(1.5f);
+  glBegin(GL_LINE_STRIP);
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+  glVertex2f(10.0f, 110.0f);
+  glColor4f(1.0f, 0.3f, 0.0f, 0.7f);
+  glVertex2f(90.0f, 122.0f);
+  glColor4f(0.0f, 1.0f, 0.3f, 1.0f);
+  glVertex2f(120.0f, 100.0f);
+  glEnd();
+}
+
 /* --- line_smooth_short ------------------------------------------------------------------ */
 /* Smooth segments shorter than a pixel, widths 1 and 3, along the axes and slanted: the
  * rectangle is that short, and its area in each pixel square is the coverage (§3.4.2). */
@@ -512,6 +545,9 @@ const scene points_lines_scenes[] = {
     SCENE("line_smooth_widths", 256, 128, draw_line_smooth_widths,
           "Antialiased lines of widths 1-7 at five angles, blended: the coverage of the "
           "width-wide rectangle times alpha (§3.4.2, §3.11)."),
+    SCENE("line_smooth_colors", 256, 128, draw_line_smooth_colors,
+          "Long antialiased segments and a strip whose colour and alpha vary end to end, widths "
+          "1-4: data interpolated by t of equation 3.6 (§3.4.2)."),
     {.name = "line_smooth_short",
      .description = "Antialiased segments 0.1-0.8 pixels long, widths 1 and 3: the coverage is "
                     "the area of the short rectangle in each pixel square (§3.4.2).",
