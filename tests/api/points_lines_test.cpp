@@ -378,5 +378,42 @@ TEST_F(PointsLinesDrawing, AttenuatedAndClampedSizes) {
   EXPECT_EQ(Count(), 49);
 }
 
+// §3.3: smooth points take the derived size as their diameter; without
+// multisampling the fade threshold neither widens them nor fades their alpha.
+TEST_F(PointsLinesDrawing, SmoothAttenuatedPoints) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, kWidth, 0, kHeight, 0, 100);
+  glTranslatef(16.3f, 15.6f, 0.0f);
+  glMatrixMode(GL_MODELVIEW);
+  glTranslatef(0.0f, 0.0f, -4.0f);  // eye distance 4
+  static const GLfloat quadratic[3] = {0.0f, 0.0f, 1.0f};
+  glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, quadratic);
+  glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 10.0f);
+  glEnable(GL_POINT_SMOOTH);
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+  auto total = [&] {
+    double sum = 0.0;
+    for (int j = 0; j < kHeight; ++j)
+      for (int i = 0; i < kWidth; ++i) sum += Pixel(i, j)[3] / 255.0;
+    return sum;
+  };
+  const std::pair<float, float> sizes[] = {{20.0f, 5.0f}, {30.0f, 7.5f}, {8.0f, 2.0f}};
+  for (const auto& [size, derived] : sizes) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glPointSize(size);
+    Line(GL_POINTS, {{0.0f, 0.0f}});
+    SCOPED_TRACE(size);
+    EXPECT_NEAR(total(), M_PI * derived * derived / 4.0, 0.1);
+    EXPECT_EQ(Pixel(16, 15)[3], 255);
+  }
+  // POINT_SIZE_MAX clamps the smooth size too.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPointParameterf(GL_POINT_SIZE_MAX, 3.0f);
+  glPointSize(20.0f);
+  Line(GL_POINTS, {{0.0f, 0.0f}});
+  EXPECT_NEAR(total(), M_PI * 9.0 / 4.0, 0.1);
+}
+
 }  // namespace
 }  // namespace utahgl_test
