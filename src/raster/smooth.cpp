@@ -13,16 +13,23 @@ namespace {
 
 constexpr int kBlock = fragment::kBlockSize;
 
+// Keeps every block: points have no edges to skip blocks by.
+struct AnyBlock {
+  bool operator()(int /*bx*/, int /*by*/) const { return true; }
+};
+
 // Shades the pixels (x, y) of box for which cover(x, y, &c) holds, block by
-// block, each with its coverage c in [0, 1], through the general path.
-template <typename Cover>
+// block, each with its coverage c in [0, 1], through the general path; blocks
+// for which may_cover(bx, by) is false are skipped.
+template <typename Cover, typename MayCover = AnyBlock>
 void shade_covered(const DrawState& ds, const PixelRect& box, fragment::Attributes attributes,
-                   const Cover& cover) {
+                   const Cover& cover, const MayCover& may_cover = {}) {
   alignas(16) std::array<float, fragment::kBlockPixels> values;
   attributes.pixels.coverage = values.data();
   const int ox = box.x0 & ~(kBlock - 1), oy = box.y0 & ~(kBlock - 1);
   for (int by = oy; by < box.y1; by += kBlock) {
     for (int bx = ox; bx < box.x1; bx += kBlock) {
+      if (!may_cover(bx, by)) continue;
       uint64_t mask = 0;
       for (int j = 0; j < kBlock; ++j) {
         for (int i = 0; i < kBlock; ++i) {
@@ -107,7 +114,7 @@ void rectangle(const DrawState& ds, const Segment& g, double s0, double s1,
   const PixelRect box = pixel_bounds(p, 4, ds.bounds);
   if (box.empty()) return;
   const double half_width = 0.5 * g.width;
-  shade_covered(ds, box, attributes, [&](int x, int y, float* c) {
+  auto cover = [&](int x, int y, float* c) {
     for (const EdgePlane& e : edges) {
       if (e.c + e.dcdx * x + e.dcdy * y < 0) return false;
     }
@@ -115,7 +122,18 @@ void rectangle(const DrawState& ds, const Segment& g, double s0, double s1,
     const double s = px * g.ux + py * g.uy, q = py * g.ux - px * g.uy;
     *c = static_cast<float>(overlap(q, -half_width, half_width) * overlap(s, s0, s1));
     return true;
-  });
+  };
+  // A block lies outside an edge when its corner furthest inside does.
+  auto may_cover = [&](int bx, int by) {
+    for (const EdgePlane& e : edges) {
+      const int64_t best =
+          e.c + e.dcdx * bx + e.dcdy * by +
+          (kBlock - 1) * (std::max<int64_t>(e.dcdx, 0) + std::max<int64_t>(e.dcdy, 0));
+      if (best < 0) return false;
+    }
+    return true;
+  };
+  shade_covered(ds, box, attributes, cover, may_cover);
 }
 
 bool in_range(const Vertex& v) {
