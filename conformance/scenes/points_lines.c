@@ -423,7 +423,8 @@ static void draw_line_smooth_short(void) {
 
 /* --- line_smooth_stipple ----------------------------------------------------------------- */
 /* Stippled smooth lines along the axes, widths 1 and 3, factors 1 and 2, strips whose counter
- * runs on (§3.4.2: each 1-pixel rectangle is kept or dropped by the pattern). */
+ * runs on, and a slanted one (§3.4.2: each 1-pixel rectangle is kept or dropped by the
+ * pattern). */
 static void draw_line_smooth_stipple(void) {
   window_frame();
   glClear(GL_COLOR_BUFFER_BIT);
@@ -445,6 +446,10 @@ static void draw_line_smooth_stipple(void) {
     glVertex2f(110.0f, y + 40.0f);
     glEnd();
   }
+  /* Slanted: the rectangles are 1 pixel long along the segment, not along the major axis. */
+  glLineWidth(2.0f);
+  glLineStipple(1, 0x0f0f);
+  flat_segment(6.0f, 106.0f, 118.0f, 124.0f);
 }
 
 /* --- line_smooth_depth ------------------------------------------------------------------- */
@@ -562,7 +567,7 @@ const scene points_lines_scenes[] = {
          "(a vertical 0.6-pixel segment through a pixel: alpha 153 by §3.4.2, 115 on Mesa).",
      .clear = SCENE_BG},
     SCENE("line_smooth_stipple", 128, 128, draw_line_smooth_stipple,
-          "Stippled antialiased lines along the axes, widths 1 and 3: the pattern keeps or "
+          "Stippled antialiased lines of widths 1-3, axial and slanted: the pattern keeps or "
           "drops each 1-pixel rectangle, the counter runs on through a strip (§3.4.2)."),
     {.name = "line_smooth_depth",
      .description = "Antialiased lines of widths 1-6 half hidden by a depth-tested quad: depth "
