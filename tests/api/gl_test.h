@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -224,20 +225,38 @@ inline ::testing::AssertionResult SameState(const Snapshot& before, const Snapsh
   return ::testing::AssertionSuccess();
 }
 
-// A fresh context (RGBA, 24-bit depth) current on a kWidth x kHeight buffer,
-// with guard bytes after it that no command may touch.
+// The buffers of a GLTest context: the colour image's size and the ancillary
+// buffers' bits (OSMesaCreateContextExt's depth, stencil and accum arguments).
+struct GLTestConfig {
+  int width = 32;
+  int height = 32;
+  GLint depth_bits = 24;
+  GLint stencil_bits = 0;
+  GLint accum_bits = 0;
+};
+
+// A fresh RGBA context current on a width x height buffer (by default kWidth x
+// kHeight with 24-bit depth), with guard bytes after it that no command may
+// touch. A fixture needing other buffers passes its GLTestConfig to the
+// constructor.
 class GLTest : public ::testing::Test {
  protected:
-  static constexpr int kWidth = 32;
-  static constexpr int kHeight = 32;
+  static constexpr int kWidth = GLTestConfig{}.width;
+  static constexpr int kHeight = GLTestConfig{}.height;
   static constexpr size_t kGuard = 256;
   static constexpr uint8_t kCanary = 0xA5;
 
+  GLTest() = default;
+  explicit GLTest(const GLTestConfig& config) : config_(config) {}
+
   void SetUp() override {
-    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, config_.depth_bits, config_.stencil_bits,
+                                  config_.accum_bits, nullptr);
     ASSERT_NE(ctx_, nullptr);
-    buffer_.assign(kWidth * kHeight * 4 + kGuard, kCanary);
-    ASSERT_EQ(OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kWidth, kHeight), GL_TRUE);
+    buffer_.assign(ImageBytes() + kGuard, kCanary);
+    ASSERT_EQ(
+        OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, config_.width, config_.height),
+        GL_TRUE);
     ASSERT_GL_ERROR(GL_NO_ERROR);
   }
 
@@ -248,16 +267,24 @@ class GLTest : public ::testing::Test {
 
   // Pixel (x, y), y up from the bottom row (OSMESA_Y_UP is 1 by default).
   std::array<uint8_t, 4> Pixel(int x, int y) const {
-    const uint8_t* p = &buffer_[(static_cast<size_t>(y) * kWidth + x) * 4];
+    const uint8_t* p = &buffer_[(static_cast<size_t>(y) * config_.width + x) * 4];
     return {p[0], p[1], p[2], p[3]};
   }
 
+  // The colour image's bytes, without the guard.
+  std::vector<uint8_t> Image() const {
+    return {buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(ImageBytes())};
+  }
+
   bool GuardIntact() const {
-    for (size_t i = kWidth * kHeight * 4; i < buffer_.size(); ++i)
+    for (size_t i = ImageBytes(); i < buffer_.size(); ++i)
       if (buffer_[i] != kCanary) return false;
     return true;
   }
 
+  size_t ImageBytes() const { return static_cast<size_t>(config_.width) * config_.height * 4; }
+
+  const GLTestConfig config_;
   OSMesaContext ctx_ = nullptr;
   std::vector<uint8_t> buffer_;
 };

@@ -2,7 +2,6 @@
 // records, feedback tokens of every type, their errors and state (tables
 // 6.26-6.27), through the public API on an OSMesa context.
 #include <GL/gl.h>
-#include <GL/osmesa.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -16,22 +15,17 @@ namespace {
 
 constexpr int kW = 16, kH = 16;
 
-class RenderMode : public ::testing::Test {
+class RenderMode : public GLTest {
  protected:
+  RenderMode() : GLTest({.width = kW, .height = kH, .depth_bits = 16}) {}
   void SetUp() override {
-    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
-    ASSERT_NE(ctx_, nullptr);
-    pixels_.assign(kW * kH * 4, 0);
-    ASSERT_EQ(OSMesaMakeCurrent(ctx_, pixels_.data(), GL_UNSIGNED_BYTE, kW, kH), GL_TRUE);
+    GLTest::SetUp();
+    glClear(GL_COLOR_BUFFER_BIT);  // zeros, not the canary
     // Window x, y equal object x, y; window z = 0.5 - z / 2.
     glMatrixMode(GL_PROJECTION);
     glOrtho(0, kW, 0, kH, -1, 1);
     glMatrixMode(GL_MODELVIEW);
     ASSERT_GL_ERROR(GL_NO_ERROR);
-  }
-  void TearDown() override {
-    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(ctx_);
   }
 
   static void Quad(float x0, float y0, float x1, float y1, float z) {
@@ -42,9 +36,6 @@ class RenderMode : public ::testing::Test {
     glVertex3f(x0, y1, z);
     glEnd();
   }
-
-  OSMesaContext ctx_ = nullptr;
-  std::vector<uint8_t> pixels_;
 };
 
 // §5.2: depth values scaled to 2^32 - 1; the float window z allows a few ulps.
@@ -177,7 +168,7 @@ TEST_F(RenderMode, HitRecordsCarryNamesAndDepthRange) {
   glSelectBuffer(static_cast<GLsizei>(sel.size()), sel.data());
   glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  const std::vector<uint8_t> before = pixels_;
+  const std::vector<uint8_t> before = Image();
   glRenderMode(GL_SELECT);
   glInitNames();
   glPushName(7);
@@ -193,7 +184,7 @@ TEST_F(RenderMode, HitRecordsCarryNamesAndDepthRange) {
   glEnd();
   EXPECT_EQ(glRenderMode(GL_RENDER), 2);
   EXPECT_GL_ERROR(GL_NO_ERROR);
-  EXPECT_EQ(pixels_, before);  // §5.2: nothing rasterized
+  EXPECT_EQ(Image(), before);  // §5.2: nothing rasterized
 
   EXPECT_EQ(sel[0], 1u);
   EXPECT_HIT_DEPTH(sel[1], 0.25);
@@ -351,7 +342,7 @@ TEST_F(RenderMode, FeedbackBitmapAndOverflow) {
   const std::vector<float> rp = GetFloats(GL_CURRENT_RASTER_POSITION, 4);
   EXPECT_FLOAT_EQ(rp[0], 6.0f);
   EXPECT_FLOAT_EQ(rp[1], 7.0f);
-  EXPECT_EQ(pixels_, std::vector<uint8_t>(kW * kH * 4, 0));  // nothing drawn
+  EXPECT_EQ(Image(), std::vector<uint8_t>(kW * kH * 4, 0));  // nothing drawn
 }
 
 // §5.4: the name commands and PassThrough are compiled; RenderMode, SelectBuffer
