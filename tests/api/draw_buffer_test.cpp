@@ -1,7 +1,6 @@
 // glDrawBuffer (§4.2.1) and glReadBuffer (§4.3.2) on OSMesa's single-buffered
 // context: the buffers it has, the errors for those it lacks, NONE.
 #include <GL/gl.h>
-#include <GL/osmesa.h>
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -14,20 +13,14 @@ namespace {
 
 constexpr int kW = 8, kH = 8;
 
-class DrawBuffer : public ::testing::Test {
+class DrawBuffer : public GLTest {
  protected:
+  DrawBuffer() : GLTest({.width = kW, .height = kH, .depth_bits = 16}) {}
   void SetUp() override {
-    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
-    ASSERT_NE(ctx_, nullptr);
-    pixels_.assign(kW * kH * 4, 0);
-    ASSERT_EQ(OSMesaMakeCurrent(ctx_, pixels_.data(), GL_UNSIGNED_BYTE, kW, kH), GL_TRUE);
+    GLTest::SetUp();
     glMatrixMode(GL_PROJECTION);
     glOrtho(0, kW, 0, kH, -1, 1);
     glMatrixMode(GL_MODELVIEW);
-  }
-  void TearDown() override {
-    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(ctx_);
   }
   static void Rect(float z) {
     glBegin(GL_QUADS);
@@ -37,8 +30,6 @@ class DrawBuffer : public ::testing::Test {
     glVertex3f(0, kH, z);
     glEnd();
   }
-  OSMesaContext ctx_ = nullptr;
-  std::vector<uint8_t> pixels_;
 };
 
 TEST_F(DrawBuffer, SingleBufferedDefaults) {
@@ -86,19 +77,19 @@ TEST_F(DrawBuffer, ErrorsLeaveTheStateAlone) {
 TEST_F(DrawBuffer, NoneDiscardsColourWrites) {
   glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const std::vector<uint8_t> cleared = pixels_;
+  const std::vector<uint8_t> cleared = Image();
   glDrawBuffer(GL_NONE);
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glColor3f(1, 0, 0);
   Rect(0.5f);  // window z 0.25
-  EXPECT_EQ(pixels_, cleared);
+  EXPECT_EQ(Image(), cleared);
   glDrawBuffer(GL_FRONT);
   Rect(0.0f);  // behind what NONE drew: fails the depth test
-  EXPECT_EQ(pixels_, cleared);
+  EXPECT_EQ(Image(), cleared);
   Rect(0.75f);
-  EXPECT_EQ(pixels_[0], 255);
+  EXPECT_EQ(Pixel(0, 0)[0], 255);
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
 
