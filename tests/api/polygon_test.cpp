@@ -2,7 +2,6 @@
 // their errors, state, display lists, attribute groups and pixels, through the
 // public API.
 #include <GL/gl.h>
-#include <GL/osmesa.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -16,18 +15,16 @@ namespace {
 
 constexpr int kW = 16, kH = 16;
 
-class Polygon : public ::testing::Test {
+class Polygon : public GLTest {
  protected:
+  Polygon() : GLTest({.width = kW, .height = kH}) {}
   void SetUp() override {
-    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-    ASSERT_NE(ctx_, nullptr);
-    buffer_.assign(kW * kH * 4, 0);
-    ASSERT_EQ(OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kW, kH), GL_TRUE);
+    GLTest::SetUp();
+    glClear(GL_COLOR_BUFFER_BIT);  // zeros, not the canary
     glMatrixMode(GL_PROJECTION);
     glOrtho(0, kW, 0, kH, -1, 1);
     glMatrixMode(GL_MODELVIEW);
   }
-  void TearDown() override { OSMesaDestroyContext(ctx_); }
 
   bool Lit(int x, int y) const { return buffer_[(y * kW + x) * 4] != 0; }
   int LitCount() const {
@@ -42,9 +39,6 @@ class Polygon : public ::testing::Test {
     glGetClipPlane(p, e.data());
     return e;
   }
-
-  OSMesaContext ctx_ = nullptr;
-  std::vector<uint8_t> buffer_;
 };
 
 void FullQuad() {
