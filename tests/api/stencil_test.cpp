@@ -17,33 +17,19 @@ namespace {
 
 constexpr int kW = 16, kH = 8;
 
-// A fresh context with 24-bit depth and `stencil` stencil bits requested.
-class Stencil : public ::testing::Test {
+// A fresh context with 24-bit depth and `stencil_bits` stencil bits requested.
+class Stencil : public GLTest {
  protected:
-  void SetUp() override { Open(8); }
-  void TearDown() override { Close(); }
-
-  void Open(int stencil) {
-    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, stencil, 0, nullptr);
-    ASSERT_NE(ctx_, nullptr);
-    buffer_.assign(kW * kH * 4, 0);
-    ASSERT_EQ(OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kW, kH), GL_TRUE);
+  Stencil() : Stencil(8) {}
+  explicit Stencil(GLint stencil_bits)
+      : GLTest({.width = kW, .height = kH, .stencil_bits = stencil_bits}) {}
+  void SetUp() override {
+    GLTest::SetUp();
+    glClear(GL_COLOR_BUFFER_BIT);  // zeros, not the canary
     glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
     glOrtho(0, kW, 0, kH, -1, 1);
     glMatrixMode(GL_MODELVIEW);
     ASSERT_GL_ERROR(GL_NO_ERROR);
-  }
-
-  void Close() {
-    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    OSMesaDestroyContext(ctx_);
-    ctx_ = nullptr;
-  }
-
-  std::array<uint8_t, 4> Pixel(int x, int y) const {
-    const uint8_t* p = &buffer_[(static_cast<size_t>(y) * kW + x) * 4];
-    return {p[0], p[1], p[2], p[3]};
   }
 
   bool Drawn(int x, int y) const { return Pixel(x, y)[0] == 255; }
@@ -78,9 +64,6 @@ class Stencil : public ::testing::Test {
     glVertex3f(0, kH, z);
     glEnd();
   }
-
-  OSMesaContext ctx_ = nullptr;
-  std::vector<uint8_t> buffer_;
 };
 
 TEST_F(Stencil, Defaults) {
@@ -451,7 +434,7 @@ TEST_F(Stencil, ReadPixelsHonoursPackStateAndBitmaps) {
 
 class NoStencil : public Stencil {
  protected:
-  void SetUp() override { Open(0); }
+  NoStencil() : Stencil(0) {}
 };
 
 // §4.1.5: without a stencil buffer the test always passes and nothing is written.
