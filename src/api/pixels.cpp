@@ -6,6 +6,7 @@
 
 #include "api/entry.h"
 #include "api/lists.h"
+#include "framebuffer/draw_buffer.h"
 #include "framebuffer/framebuffer.h"
 #include "framebuffer/pixel_store.h"
 #include "framebuffer/pixel_transfer.h"
@@ -185,12 +186,13 @@ void exec_copy_pixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei hei
   if (reject(ctx, missing, GL_INVALID_OPERATION)) return;
   if (!ctx.raster_position.valid || read == nullptr || width == 0 || height == 0) return;
   const size_t pixels = static_cast<size_t>(read->width) * static_cast<size_t>(read->height);
-  const bool readable = kind == GroupKind::kColor   ? read->color.origin != nullptr
+  const ColorBuffer& color = read_color_buffer(ctx, *read);
+  const bool readable = kind == GroupKind::kColor   ? color.origin != nullptr
                         : kind == GroupKind::kDepth ? read->depth.data.size() >= pixels
                                                     : read->stencil.data.size() >= pixels;
   if (!readable) return;
   try {
-    transfer_and_draw(ctx, read_groups(*read, kind, x, y, width, height));
+    transfer_and_draw(ctx, read_groups(*read, color, kind, x, y, width, height));
   } catch (const std::bad_alloc&) {
     record_error(ctx, GL_OUT_OF_MEMORY);
   }

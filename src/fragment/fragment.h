@@ -94,6 +94,9 @@ struct GeneralOps {
 struct Target {
   int width = 0;             // pixels per row; four pixels lying inside it are accessed at once
   uint8_t* color = nullptr;  // pixel (0, 0)
+  // §4.2.1: a second colour buffer laid out as `color` that fragments also go
+  // to (FRONT_AND_BACK); only the general path writes it.
+  uint8_t* second_color = nullptr;
   ptrdiff_t color_stride = 0;
   uint32_t color_mask = 0;    // bytes of a pixel word the colour writemask passes (§4.2.2)
   uint32_t* depth = nullptr;  // pixel (0, 0); rows are width values apart

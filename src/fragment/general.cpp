@@ -212,9 +212,9 @@ U32x4 load_colors(const uint8_t* p, const Span& s) {
 // §4.1.7-§4.1.10 then §4.2.2: blending or the logic op (which overrides it),
 // then the colour writemask, for the surviving lanes.
 template <ColorFormat kFormat>
-void write_color(const Target& t, const Rgba& color, const Span& s, U32x4 live) {
+void write_color(const Target& t, uint8_t* buffer, const Rgba& color, const Span& s, U32x4 live) {
   constexpr int kBytes = layout(kFormat).bytes;
-  uint8_t* dst = t.color + static_cast<ptrdiff_t>(s.y) * t.color_stride + s.x * kBytes;
+  uint8_t* dst = buffer + static_cast<ptrdiff_t>(s.y) * t.color_stride + s.x * kBytes;
   const U32x4 old = load_colors<kFormat>(dst, s);
   U32x4 words;
   if (t.ops.logic_op) {
@@ -257,7 +257,10 @@ void shade_general(const Target& target, const Attributes& a, int x, int y, uint
                               : depth_test_dynamic(t, zw, s, live);
       const uint32_t survivors = bits_of(live);
       passed |= uint64_t{survivors} << (row * kBlockSize + half * kLanes);
-      if (survivors != 0 && t.color_mask != 0) write_color<kFormat>(t, color, s, live);
+      if (survivors == 0 || t.color_mask == 0) continue;
+      // §4.2.1: each buffer blends with (or logic-ops on) its own contents.
+      write_color<kFormat>(t, t.color, color, s, live);
+      if (t.second_color) write_color<kFormat>(t, t.second_color, color, s, live);
     }
   }
   // §4.1.6: only while an occlusion query is active.

@@ -69,11 +69,12 @@ void accumulate(Context& ctx, GLenum op, float value) {
   switch (op) {
     case GL_ACCUM:
     case GL_LOAD: {
-      if (read->color.origin == nullptr) return;
+      const ColorBuffer& source = read_color_buffer(ctx, *read);
+      if (source.origin == nullptr) return;
       const bool load = op == GL_LOAD;
       const ScissorRect src{r.x0, r.y0, std::min(r.x1, read->width), std::min(r.y1, read->height)};
       each_pixel(fb, src, [&](int16_t* a, int x, int y) {
-        const glm::vec4 c = read_color(read->color, x, y);
+        const glm::vec4 c = read_color(source, x, y);
         for (int k = 0; k < 4; ++k)
           a[k] = to_accum((load ? 0.0f : from_accum(a[k])) + value * c[k]);
       });
@@ -81,12 +82,15 @@ void accumulate(Context& ctx, GLenum op, float value) {
     }
     case GL_RETURN: {
       const uint32_t mask = channel_byte_mask(fb.color.format, color_write_channels(ctx));
-      if (fb.color.origin == nullptr || mask == 0) return;
-      // §4.2.4: clamped to [0, 1] and written through the colour writemask.
+      const DrawColors colors = draw_colors(ctx, fb);
+      if (colors.first->origin == nullptr || mask == 0) return;
+      // §4.2.4: clamped to [0, 1] and written through the colour writemask
+      // into every buffer DRAW_BUFFER names.
       each_pixel(fb, r, [&](int16_t* a, int x, int y) {
         glm::vec4 c;
         for (int k = 0; k < 4; ++k) c[k] = value * from_accum(a[k]);
-        write_color(fb.color, x, y, c, mask);
+        write_color(*colors.first, x, y, c, mask);
+        if (colors.second) write_color(*colors.second, x, y, c, mask);
       });
       return;
     }

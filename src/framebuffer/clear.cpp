@@ -30,8 +30,7 @@ size_t pixels(const Framebuffer& fb) {
 }
 
 // §4.2.3: every pixel takes the clear colour where the writemask lets it.
-void clear_color(const Context& ctx, Framebuffer& fb, const ScissorRect& r) {
-  const ColorBuffer& cb = fb.color;
+void clear_color(const Context& ctx, const ColorBuffer& cb, const ScissorRect& r) {
   const uint32_t mask = channel_byte_mask(cb.format, color_write_channels(ctx));
   if (cb.origin == nullptr || mask == 0) return;
   const glm::vec4& c = ctx.color_buffer.color_clear_value;
@@ -94,7 +93,11 @@ void clear(Context& ctx, GLbitfield mask) {
   if (fb == nullptr) return;
   const ScissorRect r = scissor_rect(ctx, *fb);
   if (r.empty()) return;
-  if (mask & GL_COLOR_BUFFER_BIT) clear_color(ctx, *fb, r);
+  if (mask & GL_COLOR_BUFFER_BIT) {
+    const DrawColors colors = draw_colors(ctx, *fb);  // §4.2.3: every buffer drawn
+    clear_color(ctx, *colors.first, r);
+    if (colors.second) clear_color(ctx, *colors.second, r);
+  }
   if (mask & GL_DEPTH_BUFFER_BIT) clear_depth(ctx, *fb, r);
   if (mask & GL_STENCIL_BUFFER_BIT) clear_stencil(ctx, *fb, r);
   if (mask & GL_ACCUM_BUFFER_BIT) clear_accum(ctx, *fb, r);

@@ -1,5 +1,6 @@
 // Storage for the colour, depth and stencil buffers (§4). The colour buffer is
 // the caller's memory (OSMesa renders in place); depth and stencil are ours.
+// A double-buffered GLX window has a back buffer of its own besides.
 #pragma once
 
 #include <GL/gl.h>
@@ -47,7 +48,12 @@ inline int accum_storage_bits(int requested) { return requested > 0 ? 16 : 0; }
 struct Framebuffer {
   int width = 0;
   int height = 0;
-  ColorBuffer color;
+  ColorBuffer color;  // FRONT_LEFT
+  // §4.2.1: BACK_LEFT when it is a buffer of its own, laid out as `color`
+  // (same row stride and format); while its origin is null, BACK_LEFT names
+  // `color` (a single-buffered drawable, or a pixmap of a double-buffered
+  // configuration).
+  ColorBuffer back;
   DepthBuffer depth;
   StencilBuffer stencil;
   AccumBuffer accum;

@@ -11,6 +11,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "framebuffer/draw_buffer.h"
 #include "framebuffer/framebuffer.h"
 #include "framebuffer/pixel_format.h"
 #include "framebuffer/pixel_store.h"
@@ -229,20 +230,20 @@ bool copy_rows(const ColorBuffer& cb, GLenum format, GLenum type, const Region& 
 }
 
 template <typename T>
-void pack(const Framebuffer& fb, GLenum format, const Region& r, const PixelState& pixel) {
+void pack(const Framebuffer& fb, const ColorBuffer& color, GLenum format, const Region& r,
+          const PixelState& pixel) {
   if (format == GL_DEPTH_COMPONENT) {
     pack_depth<T>(fb.depth, fb.width, r, pixel);
   } else if (format == GL_STENCIL_INDEX) {
     pack_stencil<T>(fb.stencil, fb.width, r, pixel);
   } else {
-    pack_color<T>(ColorSource{fb.color, layout(fb.color.format)}, format_channels(format), r,
-                  pixel);
+    pack_color<T>(ColorSource{color, layout(color.format)}, format_channels(format), r, pixel);
   }
 }
 
-void pack_any_packed(const Framebuffer& fb, GLenum format, GLenum type, const Region& r,
+void pack_any_packed(const ColorBuffer& color, GLenum format, GLenum type, const Region& r,
                      const PixelState& pixel) {
-  const ColorSource src{fb.color, layout(fb.color.format)};
+  const ColorSource src{color, layout(color.format)};
   const PackedType packed = packed_type(type);
   switch (packed.bytes) {
     case 1: return pack_packed<uint8_t>(src, format, packed, r, pixel);
@@ -261,7 +262,7 @@ void read_pixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, 
   const size_t pixels = static_cast<size_t>(fb->width) * static_cast<size_t>(fb->height);
   const bool missing = depth     ? !fb->has_depth() || fb->depth.data.size() < pixels
                        : stencil ? !fb->has_stencil() || fb->stencil.data.size() < pixels
-                                 : fb->color.origin == nullptr;
+                                 : read_color_buffer(ctx, *fb).origin == nullptr;
   if (missing) return;
   // Groups outside the framebuffer are undefined (§4.3.2) and not written.
   const int64_t x1 = std::min<int64_t>(int64_t{x} + width, fb->width);
@@ -277,23 +278,24 @@ void read_pixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, 
   if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
   const PixelState& pixel = ctx.pixel;
   const bool plain = !depth && !stencil && color_transfer_is_identity(pixel);
-  if (plain && !r.layout.swap_bytes && copy_rows(fb->color, format, type, r)) return;
-  if (is_packed(type)) return pack_any_packed(*fb, format, type, r, pixel);
+  const ColorBuffer& color = read_color_buffer(ctx, *fb);  // §4.3.2: READ_BUFFER's
+  if (plain && !r.layout.swap_bytes && copy_rows(color, format, type, r)) return;
+  if (is_packed(type)) return pack_any_packed(color, format, type, r, pixel);
   switch (type) {
     case GL_BITMAP:
       return pack_stencil_bits(fb->stencil, fb->width, r, bitmap_layout(ctx.pack, width), pixel);
-    case GL_UNSIGNED_BYTE: return pack<GLubyte>(*fb, format, r, pixel);
-    case GL_BYTE: return pack<GLbyte>(*fb, format, r, pixel);
-    case GL_UNSIGNED_SHORT: return pack<GLushort>(*fb, format, r, pixel);
-    case GL_SHORT: return pack<GLshort>(*fb, format, r, pixel);
-    case GL_UNSIGNED_INT: return pack<GLuint>(*fb, format, r, pixel);
-    case GL_INT: return pack<GLint>(*fb, format, r, pixel);
-    default: return pack<GLfloat>(*fb, format, r, pixel);
+    case GL_UNSIGNED_BYTE: return pack<GLubyte>(*fb, color, format, r, pixel);
+    case GL_BYTE: return pack<GLbyte>(*fb, color, format, r, pixel);
+    case GL_UNSIGNED_SHORT: return pack<GLushort>(*fb, color, format, r, pixel);
+    case GL_SHORT: return pack<GLshort>(*fb, color, format, r, pixel);
+    case GL_UNSIGNED_INT: return pack<GLuint>(*fb, color, format, r, pixel);
+    case GL_INT: return pack<GLint>(*fb, color, format, r, pixel);
+    default: return pack<GLfloat>(*fb, color, format, r, pixel);
   }
 }
 
-PixelGroups read_groups(const Framebuffer& fb, GroupKind kind, GLint x, GLint y, GLsizei width,
-                        GLsizei height) {
+PixelGroups read_groups(const Framebuffer& fb, const ColorBuffer& color, GroupKind kind, GLint x,
+                        GLint y, GLsizei width, GLsizei height) {
   PixelGroups g;
   g.kind = kind;
   const int64_t x0 = std::max<int64_t>(x, 0), y0 = std::max<int64_t>(y, 0);
@@ -305,7 +307,7 @@ PixelGroups read_groups(const Framebuffer& fb, GroupKind kind, GLint x, GLint y,
   g.width = static_cast<int>(x1 - x0);
   g.height = static_cast<int>(y1 - y0);
   g.allocate();
-  const ColorSource src{fb.color, layout(fb.color.format)};
+  const ColorSource src{color, layout(color.format)};
   const double depth_max = fb.depth.max_value();
   for (int j = 0; j < g.height; ++j) {
     const int py = static_cast<int>(y0) + j;

@@ -7,6 +7,7 @@
 
 namespace utahgl {
 
+struct ColorBuffer;
 struct Context;
 struct Framebuffer;
 
@@ -19,8 +20,9 @@ void read_pixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, 
 // §4.3.3: the groups CopyPixels reads, before pixel transfer: colours as
 // RGBA (c / 255), depth in [0, 1], stencil indices. Only the part of the
 // rectangle inside fb is read; the result's x0, y0 say where it starts.
-// The buffer of `kind` exists. May throw std::bad_alloc.
-PixelGroups read_groups(const Framebuffer& fb, GroupKind kind, GLint x, GLint y, GLsizei width,
-                        GLsizei height);
+// Colours come from `color`, one of fb's (§4.3.2: READ_BUFFER's). The buffer
+// of `kind` exists. May throw std::bad_alloc.
+PixelGroups read_groups(const Framebuffer& fb, const ColorBuffer& color, GroupKind kind, GLint x,
+                        GLint y, GLsizei width, GLsizei height);
 
 }  // namespace utahgl

@@ -119,13 +119,15 @@ DrawState build(Context& ctx) {
   if (fb == nullptr || fb->color.origin == nullptr || fb->width <= 0 || fb->height <= 0) {
     return ds;  // empty bounds: every primitive is dropped
   }
+  const DrawColors colors = draw_colors(ctx, *fb);
   ds.window_bounds = window_bounds(ctx, *fb);
   ds.bounds = intersect(within(ctx.transform.viewport, *fb), ds.window_bounds);
   ds.framebuffer_height = fb->height;
 
   fragment::Target& t = ds.target;
   t.width = fb->width;
-  t.color = fb->color.origin;
+  t.color = colors.first->origin;
+  t.second_color = colors.second ? colors.second->origin : nullptr;
   t.color_stride = fb->color.row_stride;
   t.color_mask = channel_byte_mask(fb->color.format, color_write_channels(ctx));
   fragment::PathKey key;
@@ -142,6 +144,7 @@ DrawState build(Context& ctx) {
   set_stencil(ctx, *fb, &t, &key);
   set_polygon(ctx, *fb, &ds);
   set_general_ops(ctx, &t, &key);
+  key.general = key.general || t.second_color != nullptr;  // two buffers: the general path
   ds.color_sum = key.color_sum;
   ds.shade = fragment::select_path(key);
   ds.shade_general = fragment::general_path(key.format);

@@ -8,8 +8,8 @@ endif()
 
 # The conformance scenes (plain C), drawn through GLX and through OSMesa; glu.c's need GLU.
 file(GLOB GLXTEST_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/conformance/scenes/*.c)
-add_executable(glx-client client.cpp scenes_test.cpp windows_test.cpp bad_input_test.cpp
-                          xfont_test.cpp ${GLXTEST_SCENES})
+add_executable(glx-client client.cpp scenes_test.cpp windows_test.cpp buffers_test.cpp
+                          bad_input_test.cpp xfont_test.cpp ${GLXTEST_SCENES})
 target_include_directories(glx-client BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/include
                                                      ${PROJECT_SOURCE_DIR}/conformance/scenes)
 target_compile_definitions(glx-client PRIVATE GL_GLEXT_PROTOTYPES GLX_GLXEXT_PROTOTYPES)
@@ -27,6 +27,7 @@ glx_client_test(scenes-single-buffered "Scenes/SingleBufferedWindow.*")
 glx_client_test(scenes-pixmap "Scenes/GlxPixmap.*")
 glx_client_test(scenes-pbuffer "Scenes/Pbuffer.*")
 glx_client_test(windows "Windows.*")
+glx_client_test(buffers "Buffers.*")
 glx_client_test(bad-input "BadInput.*:GetProcAddress.*")
 glx_client_test(xfont "Fonts/Xfont.*:Xfont*")
 

@@ -49,7 +49,7 @@ TEST(BadInput, VisualsNotOffered) {
   int stencil[] = {GLX_RGBA, GLX_STENCIL_SIZE, 9, None};  // 8 bits is the most offered
   int color_index[] = {GLX_BUFFER_SIZE, 8, None};
   int samples[] = {GLX_RGBA, GLX_SAMPLE_BUFFERS, 1, GLX_SAMPLES, 4, None};
-  int accum[] = {GLX_RGBA, GLX_ACCUM_RED_SIZE, 8, None};
+  int accum[] = {GLX_RGBA, GLX_ACCUM_RED_SIZE, 17, None};  // 16 bits is the most offered
   int stereo[] = {GLX_RGBA, GLX_STEREO, None};
   for (int* attribs : {stencil, color_index, samples, accum, stereo})
     EXPECT_EQ(glXChooseVisual(dpy, screen, attribs), nullptr)
@@ -69,7 +69,7 @@ TEST(BadInput, ConfigsNotOffered) {
   const int stencil[] = {GLX_STENCIL_SIZE, 9, None};
   const int color_index[] = {GLX_RENDER_TYPE, GLX_COLOR_INDEX_BIT, None};
   const int samples[] = {GLX_SAMPLE_BUFFERS, 1, GLX_SAMPLES, 4, None};
-  const int accum[] = {GLX_ACCUM_RED_SIZE, 8, None};
+  const int accum[] = {GLX_ACCUM_RED_SIZE, 17, None};
   for (const int* attribs : {stencil, color_index, samples, accum}) {
     n = -1;
     EXPECT_EQ(glXChooseFBConfig(dpy, screen, attribs, &n), nullptr)

@@ -133,7 +133,8 @@ Frame frame_of(const scene& s) {
           s.depth_bits ? 24 : 0,
           {s.clear[0], s.clear[1], s.clear[2], s.clear[3]},
           s.draw,
-          s.stencil_bits};
+          s.stencil_bits,
+          s.accum_bits};
 }
 
 void run_frame(const Frame& f) {
@@ -145,7 +146,8 @@ void run_frame(const Frame& f) {
 
 OsmesaResult render_osmesa(const Frame& f, const scene* s) {
   OsmesaResult r;
-  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, f.depth_bits, f.stencil_bits, 0, nullptr);
+  OSMesaContext ctx =
+      OSMesaCreateContextExt(OSMESA_RGBA, f.depth_bits, f.stencil_bits, f.accum_bits, nullptr);
   EXPECT_NE(ctx, nullptr);
   if (!ctx) return r;
   std::vector<uint8_t> buf(static_cast<size_t>(f.width) * static_cast<size_t>(f.height) * 4);
@@ -165,8 +167,8 @@ OsmesaResult render_osmesa(const Frame& f, const scene* s) {
 std::vector<Image> render_osmesa_sequence(const std::vector<Frame>& frames) {
   std::vector<Image> out;
   if (frames.empty()) return out;
-  OSMesaContext ctx =
-      OSMesaCreateContextExt(OSMESA_RGBA, frames[0].depth_bits, frames[0].stencil_bits, 0, nullptr);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, frames[0].depth_bits,
+                                             frames[0].stencil_bits, frames[0].accum_bits, nullptr);
   EXPECT_NE(ctx, nullptr);
   if (!ctx) return out;
   for (const Frame& f : frames) {
@@ -182,7 +184,7 @@ std::vector<Image> render_osmesa_sequence(const std::vector<Frame>& frames) {
 }
 
 GLXFBConfig choose_config(Display* dpy, bool double_buffer, int depth_bits, int drawable_bit,
-                          int stencil_bits) {
+                          int stencil_bits, int accum_bits) {
   const int attribs[] = {GLX_DRAWABLE_TYPE,
                          drawable_bit,
                          GLX_RENDER_TYPE,
@@ -199,15 +201,18 @@ GLXFBConfig choose_config(Display* dpy, bool double_buffer, int depth_bits, int 
                          depth_bits,
                          GLX_STENCIL_SIZE,
                          stencil_bits,
+                         GLX_ACCUM_RED_SIZE,
+                         accum_bits,
                          None};
   int n = 0;
   GLXFBConfig* configs = glXChooseFBConfig(dpy, DefaultScreen(dpy), attribs, &n);
   GLXFBConfig chosen = nullptr;
   for (int i = 0; i < n && !chosen; ++i) {
-    int depth = -1, stencil = -1;
+    int depth = -1, stencil = -1, accum = -1;
     glXGetFBConfigAttrib(dpy, configs[i], GLX_DEPTH_SIZE, &depth);
     glXGetFBConfigAttrib(dpy, configs[i], GLX_STENCIL_SIZE, &stencil);
-    if (depth == depth_bits && stencil == stencil_bits) chosen = configs[i];
+    glXGetFBConfigAttrib(dpy, configs[i], GLX_ACCUM_RED_SIZE, &accum);
+    if (depth == depth_bits && stencil == stencil_bits && accum == accum_bits) chosen = configs[i];
   }
   if (configs) XFree(configs);
   return chosen;

@@ -61,6 +61,7 @@ struct Frame {
   float clear[4];
   std::function<void()> draw;
   int stencil_bits = 0;  // 0 or 8
+  int accum_bits = 0;    // 0 or 16 per channel
 };
 Frame frame_of(const scene& s);
 
@@ -76,9 +77,9 @@ OsmesaResult render_osmesa(const Frame& f, const scene* s = nullptr);
 std::vector<Image> render_osmesa_sequence(const std::vector<Frame>& frames);
 
 // Configurations and windows.
-// The configuration with exactly these depth and stencil sizes.
+// The configuration with exactly these depth, stencil and accumulation sizes.
 GLXFBConfig choose_config(Display* dpy, bool double_buffer, int depth_bits, int drawable_bit,
-                          int stencil_bits = 0);
+                          int stencil_bits = 0, int accum_bits = 0);
 ::Window make_window(Display* dpy, GLXFBConfig config, int x, int y, int width, int height);
 void wait_mapped(Display* dpy, ::Window w);
 void run_frame(const Frame& f);  // glClearColor, draw(), no flush

@@ -32,8 +32,8 @@ GlxResult render_glx(const scene& s, Target t) {
   const Frame f = frame_of(s);
   GlxResult r;
   const bool double_buffer = t == Target::kDoubleWindow;
-  GLXFBConfig config =
-      choose_config(dpy, double_buffer, f.depth_bits, drawable_bit(t), f.stencil_bits);
+  GLXFBConfig config = choose_config(dpy, double_buffer, f.depth_bits, drawable_bit(t),
+                                     f.stencil_bits, f.accum_bits);
   EXPECT_NE(config, nullptr);
   if (!config) return r;
   GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, nullptr, True);
@@ -101,26 +101,45 @@ void expect_same(const scene& s, Target t) {
   }
 }
 
-// Scenes needing an accumulation buffer are left out: GLX offers no
-// accumulation configurations yet.
+// Scenes that draw into GL_FRONT (§4.2.1) are drawn for a single colour
+// buffer, as OSMesa has: on a double-buffered window the front is a buffer of
+// its own, neither read back nor shown by the swap. They run on the
+// single-buffered drawables instead (some_scenes).
+bool draws_front(const scene& s) { return std::string(s.name) == "drawbuffer_none"; }
+
 std::vector<const scene*> all_scenes() {
   std::vector<const scene*> out;
   for (int i = 0; i < scene_count(); ++i)
-    if (scene_at(i)->accum_bits == 0) out.push_back(scene_at(i));
+    if (!draws_front(*scene_at(i))) out.push_back(scene_at(i));
   return out;
 }
 
 // Diverse scenes for the drawables besides double-buffered windows: lighting,
 // primitives, clipping, depth, lists, arrays, buffers, bitmaps and the raster
-// position, evaluators, GLU, readback.
+// position, evaluators, GLU, readback, accumulation, colour buffer selection.
 std::vector<const scene*> some_scenes() {
   std::vector<const scene*> out;
-  for (const char* name :
-       {"light_spot_cutoff", "light_two_sided", "shade_smooth", "prim_triangle_fan",
-        "prim_line_loop", "clip_near", "clip_behind_eye", "depth_funcs", "cull_face",
-        "lists_nested", "lists_bitmap_text", "arrays_draw_elements_interleaved",
-        "buffers_vbo_interleaved", "bitmap_text", "bitmap_raster_lit", "eval_map2_lit_fill",
-        "glu_sphere_smooth", "readback_rgba", "xform_viewport"}) {
+  for (const char* name : {"light_spot_cutoff",
+                           "light_two_sided",
+                           "shade_smooth",
+                           "prim_triangle_fan",
+                           "prim_line_loop",
+                           "clip_near",
+                           "clip_behind_eye",
+                           "depth_funcs",
+                           "cull_face",
+                           "accum_mult_add",
+                           "lists_nested",
+                           "lists_bitmap_text",
+                           "arrays_draw_elements_interleaved",
+                           "buffers_vbo_interleaved",
+                           "bitmap_text",
+                           "bitmap_raster_lit",
+                           "eval_map2_lit_fill",
+                           "glu_sphere_smooth",
+                           "readback_rgba",
+                           "xform_viewport",
+                           "drawbuffer_none"}) {
     const scene* s = scene_find(name);
     EXPECT_NE(s, nullptr) << name;
     if (s) out.push_back(s);

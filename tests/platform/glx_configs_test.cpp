@@ -14,20 +14,24 @@ using utahgl::glx::choose_configs;
 using utahgl::glx::choose_visual_config;
 using utahgl::glx::FBConfig;
 
-FBConfig config(int id, bool double_buffer, int depth, int stencil) {
+FBConfig config(int id, bool double_buffer, int depth, int stencil, int accum = 0) {
   FBConfig c;
   c.id = id;
   c.visual_id = 0x21 + id;
   c.double_buffer = double_buffer;
   c.depth_size = depth;
   c.stencil_size = stencil;
+  c.accum_size = accum;
   return c;
 }
 
-// In the order make_configs lists them.
-const std::vector<FBConfig> kAll = {config(1, true, 24, 8),  config(2, true, 0, 0),
-                                    config(3, false, 24, 8), config(4, false, 0, 0),
-                                    config(5, true, 24, 0),  config(6, false, 24, 0)};
+// In the order make_configs lists them: six kinds, then each with a 16-bit
+// accumulation buffer.
+const std::vector<FBConfig> kAll = {
+    config(1, true, 24, 8),      config(2, true, 0, 0),       config(3, false, 24, 8),
+    config(4, false, 0, 0),      config(5, true, 24, 0),      config(6, false, 24, 0),
+    config(7, true, 24, 8, 16),  config(8, true, 0, 0, 16),   config(9, false, 24, 8, 16),
+    config(10, false, 0, 0, 16), config(11, true, 24, 0, 16), config(12, false, 24, 0, 16)};
 
 std::vector<int> chosen_ids(const std::vector<int>& attribs) {
   std::vector<const FBConfig*> out;
@@ -37,30 +41,44 @@ std::vector<int> chosen_ids(const std::vector<int>& attribs) {
   return ids;
 }
 
-TEST(GlxConfigs, DefaultsMatchEveryWindowConfigDeepestDepthFirst) {
-  // DOUBLEBUFFER defaults to DONT_CARE; DEPTH_SIZE sorts larger first, then
-  // STENCIL_SIZE smaller first, then the ID.
-  EXPECT_EQ(chosen_ids({None}), (std::vector<int>{5, 6, 1, 3, 2, 4}));
+TEST(GlxConfigs, DefaultsMatchEveryConfigInTheSortOrderOfSection333) {
+  // DOUBLEBUFFER defaults to DONT_CARE. Rule 1: no caveat before
+  // GLX_SLOW_CONFIG (the accumulation ones); rule 4: single-buffered first;
+  // rule 6: larger DEPTH_SIZE; rule 7: smaller STENCIL_SIZE; then the ID.
+  EXPECT_EQ(chosen_ids({None}), (std::vector<int>{6, 3, 4, 5, 1, 2, 12, 9, 10, 11, 7, 8}));
   std::vector<const FBConfig*> out;
   EXPECT_TRUE(choose_configs(kAll, nullptr, out));
-  EXPECT_EQ(out.size(), 6u);
+  EXPECT_EQ(out.size(), 12u);
+}
+
+TEST(GlxConfigs, AccumulationMinimumAndSort) {
+  // Rule 8 counts requested components only, so the accumulation configs
+  // sort among themselves by the other rules.
+  EXPECT_EQ(chosen_ids({GLX_ACCUM_RED_SIZE, 1, None}), (std::vector<int>{12, 9, 10, 11, 7, 8}));
+  EXPECT_EQ(chosen_ids({GLX_ACCUM_ALPHA_SIZE, 16, GLX_DOUBLEBUFFER, True, GLX_DEPTH_SIZE, 1,
+                        GLX_STENCIL_SIZE, 1, None}),
+            (std::vector<int>{7}));
+  EXPECT_TRUE(chosen_ids({GLX_ACCUM_GREEN_SIZE, 17, None}).empty());
+  EXPECT_EQ(chosen_ids({GLX_CONFIG_CAVEAT, GLX_NONE, None}), (std::vector<int>{6, 3, 4, 5, 1, 2}));
+  EXPECT_EQ(chosen_ids({GLX_CONFIG_CAVEAT, GLX_SLOW_CONFIG, GLX_DOUBLEBUFFER, False, None}),
+            (std::vector<int>{12, 9, 10}));
 }
 
 TEST(GlxConfigs, ExactAndMinimumCriteria) {
-  EXPECT_EQ(chosen_ids({GLX_DOUBLEBUFFER, True, None}), (std::vector<int>{5, 1, 2}));
+  EXPECT_EQ(chosen_ids({GLX_DOUBLEBUFFER, True, None}), (std::vector<int>{5, 1, 2, 11, 7, 8}));
   EXPECT_EQ(chosen_ids({GLX_DOUBLEBUFFER, False, GLX_DEPTH_SIZE, 1, None}),
-            (std::vector<int>{6, 3}));
-  EXPECT_EQ(chosen_ids({GLX_STENCIL_SIZE, 1, None}), (std::vector<int>{1, 3}));
-  EXPECT_EQ(chosen_ids({GLX_RED_SIZE, 8, GLX_ALPHA_SIZE, 8, None}).size(), 6u);
+            (std::vector<int>{6, 3, 12, 9}));
+  EXPECT_EQ(chosen_ids({GLX_STENCIL_SIZE, 1, None}), (std::vector<int>{3, 1, 9, 7}));
+  EXPECT_EQ(chosen_ids({GLX_RED_SIZE, 8, GLX_ALPHA_SIZE, 8, None}).size(), 12u);
   EXPECT_TRUE(chosen_ids({GLX_RED_SIZE, 9, None}).empty());
   EXPECT_TRUE(chosen_ids({GLX_STENCIL_SIZE, 9, None}).empty());
   EXPECT_TRUE(chosen_ids({GLX_SAMPLES, 4, None}).empty());
   EXPECT_TRUE(chosen_ids({GLX_STEREO, True, None}).empty());
-  EXPECT_EQ(chosen_ids({GLX_DEPTH_SIZE, static_cast<int>(GLX_DONT_CARE), None}).size(), 6u);
+  EXPECT_EQ(chosen_ids({GLX_DEPTH_SIZE, static_cast<int>(GLX_DONT_CARE), None}).size(), 12u);
 }
 
 TEST(GlxConfigs, MaskCriteria) {
-  EXPECT_EQ(chosen_ids({GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT | GLX_PIXMAP_BIT, None}).size(), 6u);
+  EXPECT_EQ(chosen_ids({GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT | GLX_PIXMAP_BIT, None}).size(), 12u);
   EXPECT_TRUE(chosen_ids({GLX_RENDER_TYPE, GLX_COLOR_INDEX_BIT, None}).empty());
 }
 
@@ -89,7 +107,19 @@ TEST(GlxConfigs, AttributesOfTable31) {
   EXPECT_EQ(v, GLX_RGBA_BIT);
   ASSERT_TRUE(c.attribute(GLX_X_VISUAL_TYPE, v));
   EXPECT_EQ(v, GLX_TRUE_COLOR);
+  ASSERT_TRUE(c.attribute(GLX_ACCUM_RED_SIZE, v));
+  EXPECT_EQ(v, 0);
+  ASSERT_TRUE(c.attribute(GLX_CONFIG_CAVEAT, v));
+  EXPECT_EQ(v, GLX_NONE);
   EXPECT_FALSE(c.attribute(0x7fff, v));
+  const FBConfig& a = kAll[8];
+  for (int attribute :
+       {GLX_ACCUM_RED_SIZE, GLX_ACCUM_GREEN_SIZE, GLX_ACCUM_BLUE_SIZE, GLX_ACCUM_ALPHA_SIZE}) {
+    ASSERT_TRUE(a.attribute(attribute, v));
+    EXPECT_EQ(v, 16);
+  }
+  ASSERT_TRUE(a.attribute(GLX_CONFIG_CAVEAT, v));
+  EXPECT_EQ(v, GLX_SLOW_CONFIG);
 }
 
 TEST(GlxChooseVisual, BooleansStandAloneAndSelectExactly) {
@@ -108,6 +138,16 @@ TEST(GlxChooseVisual, BooleansStandAloneAndSelectExactly) {
   c = choose_visual_config(kAll, stencil);
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->stencil_size, 8);
+  EXPECT_EQ(c->accum_size, 0);  // §3.4: no accumulation asked, none preferred
+}
+
+TEST(GlxChooseVisual, AccumulationRequestGetsTheLargest) {
+  int accum[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_ACCUM_RED_SIZE, 1, GLX_ACCUM_ALPHA_SIZE, 1, None};
+  const FBConfig* c = choose_visual_config(kAll, accum);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->id, 8);  // 16 bits; no depth or stencil asked, none preferred
+  int too_deep[] = {GLX_RGBA, GLX_ACCUM_BLUE_SIZE, 17, None};
+  EXPECT_EQ(choose_visual_config(kAll, too_deep), nullptr);
 }
 
 TEST(GlxChooseVisual, ColourIndexStereoDeepStencilAndUnknownChooseNothing) {

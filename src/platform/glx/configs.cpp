@@ -14,15 +14,23 @@ namespace {
 constexpr int kDontCare = static_cast<int>(GLX_DONT_CARE);
 constexpr int kChannelBits = 8;
 
+constexpr int kAccumBits = 16;  // framebuffer/AccumBuffer's signed 16 bits per channel
+
 // The kinds of buffers each visual carries: double or single, and depth 24
-// with stencil 8, depth 24 alone, or neither.
+// with stencil 8, depth 24 alone, or neither; then each of those again with
+// an accumulation buffer. Those come last and, as Mesa's llvmpipe lists
+// them, with GLX_SLOW_CONFIG: table 3.4 sorts them after the others.
 struct Kind {
   bool double_buffer;
   int depth_size;
   int stencil_size;
+  int accum_size;
 };
-constexpr Kind kKinds[] = {{true, 24, 8}, {true, 0, 0},  {false, 24, 8},
-                           {false, 0, 0}, {true, 24, 0}, {false, 24, 0}};
+constexpr Kind kKinds[] = {
+    {true, 24, 8, 0},          {true, 0, 0, 0},           {false, 24, 8, 0},
+    {false, 0, 0, 0},          {true, 24, 0, 0},          {false, 24, 0, 0},
+    {true, 24, 8, kAccumBits}, {true, 0, 0, kAccumBits},  {false, 24, 8, kAccumBits},
+    {false, 0, 0, kAccumBits}, {true, 24, 0, kAccumBits}, {false, 24, 0, kAccumBits}};
 
 int pixmap_bits_per_pixel(Display* dpy, int depth) {
   int n = 0, bpp = 0;
@@ -82,7 +90,7 @@ bool FBConfig::attribute(int attribute, int& value) const {
     case GLX_DRAWABLE_TYPE: value = GLX_WINDOW_BIT | GLX_PIXMAP_BIT | GLX_PBUFFER_BIT; return true;
     case GLX_VISUAL_ID: value = static_cast<int>(visual_id); return true;
     case GLX_X_VISUAL_TYPE: value = GLX_TRUE_COLOR; return true;
-    case GLX_CONFIG_CAVEAT:
+    case GLX_CONFIG_CAVEAT: value = accum_size > 0 ? GLX_SLOW_CONFIG : GLX_NONE; return true;
     case GLX_TRANSPARENT_TYPE: value = GLX_NONE; return true;
     case GLX_MAX_PBUFFER_WIDTH:
     case GLX_MAX_PBUFFER_HEIGHT: value = kMaxFramebufferDim; return true;
@@ -116,6 +124,7 @@ std::vector<FBConfig> make_configs(Display* dpy, int screen, int first_id) {
     c.double_buffer = k.double_buffer;
     c.depth_size = k.depth_size;
     c.stencil_size = k.stencil_size;
+    c.accum_size = k.accum_size;
     out.push_back(c);
   };
   const size_t kinds = std::size(kKinds);
@@ -209,15 +218,21 @@ int requested_sum(const FBConfig& config, const Request& r, std::initializer_lis
   return sum;
 }
 
-// Table 3.4's sort: more requested colour bits, smaller buffer, more depth,
-// less stencil, more requested accumulation bits, then the smaller ID (the
-// other keys are equal in every configuration offered).
+// §3.3.3's sort, rule by rule: no caveat before GLX_SLOW_CONFIG (1), more
+// requested colour bits (2), single-buffered before double-buffered (4), more
+// depth (6), less stencil (7), more requested accumulation bits (8: a
+// component asked as 0 is not considered), then the smaller ID. The buffer
+// size (3), auxiliary buffers (5) and visual type (9) are equal in every
+// configuration offered.
 auto sort_key(const FBConfig& c, const Request& r) {
+  int caveat = GLX_NONE;
+  c.attribute(GLX_CONFIG_CAVEAT, caveat);
   const int color =
       requested_sum(c, r, {GLX_RED_SIZE, GLX_GREEN_SIZE, GLX_BLUE_SIZE, GLX_ALPHA_SIZE});
   const int accum = requested_sum(
       c, r, {GLX_ACCUM_RED_SIZE, GLX_ACCUM_GREEN_SIZE, GLX_ACCUM_BLUE_SIZE, GLX_ACCUM_ALPHA_SIZE});
-  return std::tuple(-color, -c.depth_size, c.stencil_size, -accum, c.id);
+  return std::tuple(caveat != GLX_NONE, -color, c.double_buffer, -c.depth_size, c.stencil_size,
+                    -accum, c.id);
 }
 
 }  // namespace

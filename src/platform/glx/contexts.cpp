@@ -78,7 +78,7 @@ void bind(GlxContext& c, Display* dpy, GLXDrawable draw, GLXDrawable read,
   c.gl.draw_framebuffer = &c.draw->fb;
   c.gl.read_framebuffer = &c.read->fb;
   c.gl.flush_front = [&c] {
-    if (c.draw && c.draw->shows_on_flush()) c.draw->present();
+    if (c.draw && c.draw->shows_on_flush(c.gl.color_buffer.draw_buffer)) c.draw->present();
   };
   c.gl.follow_window = [&c] {
     if (c.draw) follow(c, *c.draw);
@@ -267,14 +267,16 @@ UTAHGL_EXPORT int glXQueryContext(Display* dpy, GLXContext ctx, int attribute, i
   }
 }
 
-// §3.3.10: a double-buffered window shows its back buffer, after the
-// implicit glFlush of a current context.
+// §3.3.10: after the implicit glFlush of a current context, the back buffer
+// of a double-buffered window or pbuffer becomes the front, which a window
+// shows; pixmaps and single-buffered drawables are left alone.
 UTAHGL_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
   std::shared_ptr<GlxDrawable> d = dpy ? find_drawable(dpy, drawable) : nullptr;
   if (!d || d->gone) return glx_error(dpy, GLXBadDrawable, drawable, X_GLXSwapBuffers);
   const Current& cur = current();
   if (cur.context && cur.context->draw == d && cur.context->gl.flush_front)
     cur.context->gl.flush_front();
+  d->swap();
   if (d->kind != GlxDrawable::Kind::kWindow || !d->config->double_buffer) return;
   pace(*d);
   if (!d->present()) return glx_error(dpy, GLXBadDrawable, drawable, X_GLXSwapBuffers);

@@ -4,9 +4,11 @@
 #include <sys/shm.h>
 
 #include <algorithm>
+#include <cstring>
 #include <mutex>
 #include <new>
 
+#include "framebuffer/draw_buffer.h"
 #include "platform/glx/display.h"
 #include "state/limits.h"
 
@@ -61,6 +63,31 @@ void GlxDrawable::lay_out(uint8_t* data, int width, int height, ptrdiff_t row_by
   fb.color.row_stride = -row_bytes;
 }
 
+// Rows as long as the front's (the image's bytes_per_line), so that one
+// offset addresses a pixel in either.
+void GlxDrawable::make_back(int height) {
+  fb.back = {};
+  back_pixels_.clear();
+  if (!has_back()) return;
+  const ptrdiff_t row_bytes = -fb.color.row_stride;
+  back_pixels_.assign(static_cast<size_t>(row_bytes) * static_cast<size_t>(height), 0);
+  fb.back.format = fb.color.format;
+  fb.back.origin = back_pixels_.data() + (height - 1) * row_bytes;
+  fb.back.row_stride = -row_bytes;
+}
+
+bool GlxDrawable::shows_on_flush(GLenum draw_buffer) const {
+  if (kind == Kind::kPbuffer) return false;
+  return fb.back.origin == nullptr || names_front(draw_buffer);
+}
+
+void GlxDrawable::swap() {
+  if (fb.back.origin == nullptr) return;
+  const ptrdiff_t row_bytes = -fb.color.row_stride;
+  const size_t bytes = static_cast<size_t>(row_bytes) * static_cast<size_t>(fb.height);
+  std::memcpy(fb.color.origin - (fb.height - 1) * row_bytes, back_pixels_.data(), bytes);
+}
+
 bool GlxDrawable::make_shm_image(int width, int height) {
   DisplayInfo* info = display_info(dpy);
   if (!info->shm || kind != Kind::kWindow) return false;
@@ -103,22 +130,37 @@ bool GlxDrawable::make_image(int width, int height) {
   return true;
 }
 
+// No buffers: every command draws nothing until an allocation succeeds.
+void GlxDrawable::drop_buffers() {
+  release_image();
+  pixels_.clear();
+  back_pixels_.clear();
+  fb.depth.data.clear();
+  fb.stencil.data.clear();
+  fb.accum.data.clear();
+  fb.width = fb.height = 0;
+  fb.color.origin = fb.back.origin = nullptr;
+}
+
 bool GlxDrawable::allocate(int width, int height) {
   width = std::clamp(width, 1, kMaxFramebufferDim);
   height = std::clamp(height, 1, kMaxFramebufferDim);
   release_image();
   try {
-    if (!make_shm_image(width, height) && !make_image(width, height)) return false;
+    if (!make_shm_image(width, height) && !make_image(width, height)) {
+      drop_buffers();
+      return false;
+    }
+    make_back(height);
     const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
     fb.depth.bits = config->depth_size;
     if (fb.has_depth()) fb.depth.data.assign(pixels, fb.depth.max_value());
     fb.stencil.bits = stencil_storage_bits(config->stencil_size);
     if (fb.has_stencil()) fb.stencil.data.assign(pixels, 0);
+    fb.accum.bits = accum_storage_bits(config->accum_size);
+    if (fb.has_accum()) fb.accum.data.assign(4 * pixels, 0);
   } catch (const std::bad_alloc&) {
-    release_image();
-    pixels_.clear();
-    fb.depth.data.clear();
-    fb.stencil.data.clear();
+    drop_buffers();
     return false;
   }
   return true;

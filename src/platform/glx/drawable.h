@@ -1,6 +1,9 @@
 // A GLX drawable's buffers (GLX 1.4 §2.2): utahgl renders into memory laid
 // out as the X visual's ZPixmap image, and puts it onto the window or pixmap
-// when GLX says the buffer becomes visible. Pbuffers stay in memory.
+// when GLX says the buffer becomes visible. Pbuffers stay in memory. Windows
+// and pbuffers of double-buffered configurations have a back buffer of their
+// own (fb.back), laid out as the front one; pixmaps have the front only, which
+// BACK then names (their swap does nothing, §3.3.10).
 #pragma once
 
 #include <X11/Xlib.h>
@@ -44,9 +47,12 @@ struct GlxDrawable {
 
   // Buffers of the given size, contents undefined; false when out of memory.
   bool allocate(int width, int height);
-  // Puts the colour buffer onto the X drawable and reads the drawable's size
-  // back; false (and `gone`) when it no longer exists.
+  // Puts the front colour buffer onto the X drawable and reads the
+  // drawable's size back; false (and `gone`) when it no longer exists.
   bool present();
+  // §3.3.10: the back buffer's contents become the front's (the back keeps
+  // them, as with Mesa); nothing without a back buffer of its own.
+  void swap();
   // The window's size now, with buffers to match; false when it is gone
   // (`gone`) or out of memory.
   bool follow_size();
@@ -54,23 +60,27 @@ struct GlxDrawable {
   void pull();
   // Forgets the display: nothing is sent to it any more.
   void detach();
-  // Where the colour buffer is shown: on swap (double-buffered windows) or on
-  // glFlush/glFinish.
-  bool shows_on_flush() const {
-    return kind != Kind::kPbuffer && !(kind == Kind::kWindow && config->double_buffer);
-  }
+  // Whether glFlush/glFinish show the front buffer, with `draw_buffer` the
+  // context's DRAW_BUFFER: always for single-buffered windows and pixmaps;
+  // for double-buffered windows while the front is drawn (§4.2.1), the back
+  // being shown by swaps.
+  bool shows_on_flush(GLenum draw_buffer) const;
 
  private:
   XImage* image_ = nullptr;
   XShmSegmentInfo shm_{};
   bool shm_attached_ = false;
-  std::vector<uint8_t> pixels_;  // the colour buffer when not in shared memory
+  std::vector<uint8_t> pixels_;       // the front buffer when not in shared memory
+  std::vector<uint8_t> back_pixels_;  // the back buffer, rows as the front's
   GC gc_ = nullptr;
 
   bool make_shm_image(int width, int height);
   bool make_image(int width, int height);
   void release_image();
+  void drop_buffers();
   void lay_out(uint8_t* data, int width, int height, ptrdiff_t row_bytes);
+  bool has_back() const { return kind != Kind::kPixmap && config->double_buffer; }
+  void make_back(int height);
   bool geometry(int& width, int& height);
 };
 

@@ -171,6 +171,7 @@ std::shared_ptr<GlxDrawable> drawable_for(Display* dpy, XID xid, const FBConfig&
       return x_error(dpy, BadMatch, xid, X_GLXMakeCurrent), nullptr;
     const bool same = d->config->depth_size == config.depth_size &&
                       d->config->stencil_size == config.stencil_size &&
+                      d->config->accum_size == config.accum_size &&
                       d->config->double_buffer == config.double_buffer;
     if (!same) {
       d->config = &config;  // the buffers of the context's configuration
