@@ -18,7 +18,9 @@ GL_H_EXTENSIONS = ["GL_ARB_multitexture"]
 GLEXT_FEATURES = ["GL_VERSION_1_2", "GL_VERSION_1_3", "GL_VERSION_1_4", "GL_VERSION_1_5"]
 # Extensions utahgl implements (and lists in GL_EXTENSIONS); extend as they land.
 # Each is core GL 1.x state and behaviour under other names: its commands are
-# exported as aliases of the core commands the registry names.
+# exported as aliases of the core commands the registry names, or, for
+# EXT_vertex_array's pointer commands, of the core command without their
+# `count` parameter, which the core arrays do not keep (DROPPED_PARAMS).
 GLEXT_EXTENSIONS = ["GL_ARB_occlusion_query", "GL_ARB_point_parameters",
                     "GL_ARB_transpose_matrix",
                     "GL_ARB_vertex_buffer_object", "GL_ARB_window_pos",
@@ -27,7 +29,7 @@ GLEXT_EXTENSIONS = ["GL_ARB_occlusion_query", "GL_ARB_point_parameters",
                     "GL_EXT_draw_range_elements", "GL_EXT_fog_coord",
                     "GL_EXT_multi_draw_arrays",
                     "GL_EXT_rescale_normal", "GL_EXT_secondary_color",
-                    "GL_EXT_separate_specular_color"]
+                    "GL_EXT_separate_specular_color", "GL_EXT_vertex_array"]
 # The entry points the library exports (every GL 1.x command).
 EXPORTED_FEATURES = ["GL_VERSION_1_0", "GL_VERSION_1_1", "GL_VERSION_1_2",
                      "GL_VERSION_1_3", "GL_VERSION_1_4", "GL_VERSION_1_5"]
@@ -190,6 +192,23 @@ def command_table(reg):
     return "\n".join(out) + "\n"
 
 
+# Parameters of an extension command its core form lacks; the alias ignores them.
+DROPPED_PARAMS = ("count",)
+
+
+def alias_target(reg, c, core):
+    """The core command `c` aliases and the argument names to pass it."""
+    args = [p[1] for p in reg.commands[c][1]]
+    target = reg.aliases.get(c)
+    if target in core:
+        return target, args
+    target = c[:-3] if c.endswith("EXT") else None
+    kept = [a for a in args if a not in DROPPED_PARAMS]
+    if target in core and kept != args and kept == [p[1] for p in reg.commands[target][1]]:
+        return target, kept
+    return None, args
+
+
 def alias_table(reg):
     """X-macro of the extension commands utahgl exports as the core ones:
     UTAHGL_ALIAS(return type, name, core name, (parameter declarations), (argument names)),
@@ -199,12 +218,11 @@ def alias_table(reg):
     core = {c for f in EXPORTED_FEATURES for c in reg.required(reg.features[f])[1]}
     for x in GLEXT_EXTENSIONS:
         for c in reg.required(reg.extensions[x])[1]:
-            target = reg.aliases.get(c)
-            if target not in core:
+            target, args = alias_target(reg, c, core)
+            if target is None:
                 raise SystemExit(f"glgen: {x} command {c} is no alias of a GL 1.x command")
             ret, plist = reg.signature(c)
-            args = ", ".join(p[1] for p in reg.commands[c][1])
-            out.append(f"UTAHGL_ALIAS({ret}, {c}, {target}, ({plist}), ({args}))")
+            out.append(f"UTAHGL_ALIAS({ret}, {c}, {target}, ({plist}), ({', '.join(args)}))")
     out.append(f'#define UTAHGL_EXTENSIONS "{" ".join(GLEXT_EXTENSIONS)}"')
     return "\n".join(out) + "\n"
 

@@ -525,6 +525,74 @@ static void draw_feedback_overflow(void) {
   show_feedback(13, GL_3D, fb);
 }
 
+/* glDrawPixels and glCopyPixels: DRAW_PIXEL_TOKEN and COPY_PIXEL_TOKEN with the raster
+ * position's coordinates and colour, nothing drawn; none while it is invalid. */
+static void draw_feedback_pixel_tokens(void) {
+  static GLfloat fb[256];
+  static const GLubyte image[16] = {255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255};
+  glFeedbackBuffer(256, GL_3D_COLOR, fb);
+  glRenderMode(GL_FEEDBACK);
+  glOrtho(0, scene_w, 0, scene_h, -1, 1);
+  glColor3f(0.8f, 0.4f, 0.2f);
+  glRasterPos3f(20.0f, 30.0f, 0.25f);
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, image);
+  glPassThrough(1.0f);
+  glColor3f(0.1f, 0.9f, 0.5f);
+  glRasterPos3f(60.0f, 10.0f, -0.5f);
+  glCopyPixels(0, 0, 4, 4, GL_COLOR);
+  glCopyPixels(0, 0, 4, 4, GL_DEPTH);
+  glDrawPixels(1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, fb);
+  glRasterPos2f(-12.0f, 50.0f); /* invalid: no tokens */
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, image);
+  glCopyPixels(0, 0, 4, 4, GL_COLOR);
+  glPassThrough(2.0f);
+  GLint n = glRenderMode(GL_RENDER);
+  glLoadIdentity();
+  start_rows();
+  show_feedback(n, GL_3D_COLOR, fb);
+}
+
+static void edge_triangle(float x0, float y0, GLboolean e0, float x1, float y1, GLboolean e1,
+                          float x2, float y2, GLboolean e2) {
+  glBegin(GL_TRIANGLES);
+  glEdgeFlag(e0);
+  glVertex2f(x0, y0);
+  glEdgeFlag(e1);
+  glVertex2f(x1, y1);
+  glEdgeFlag(e2);
+  glVertex2f(x2, y2);
+  glEnd();
+  glEdgeFlag(GL_TRUE);
+}
+
+/* Polygons in LINE and POINT mode (§3.5.4) are fed back as their boundary edges or the
+ * vertices that start one, honouring edge flags; the stipple resets at glBegin only. */
+static void draw_feedback_polygon_mode(void) {
+  static GLfloat fb[512];
+  glFeedbackBuffer(512, GL_3D, fb);
+  glRenderMode(GL_FEEDBACK);
+  glOrtho(0, scene_w, 0, scene_h, -1, 1);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  edge_triangle(5, 5, GL_TRUE, 40, 5, GL_TRUE, 40, 40, GL_TRUE);
+  edge_triangle(5, 5, GL_TRUE, 40, 5, GL_FALSE, 40, 40, GL_TRUE);
+  glBegin(GL_QUADS);
+  glVertex3f(50, 5, 0.5f);
+  glVertex3f(90, 5, 0.0f);
+  glVertex3f(90, 40, -0.5f);
+  glVertex3f(50, 40, 0.0f);
+  glEnd();
+  edge_triangle(60, 20, GL_TRUE, 120, 20, GL_TRUE, 60, 50, GL_FALSE); /* clipped at x = 96 */
+  glPolygonMode(GL_FRONT, GL_FILL);
+  glPolygonMode(GL_BACK, GL_POINT);
+  edge_triangle(5, 50, GL_TRUE, 30, 50, GL_FALSE, 30, 60, GL_TRUE); /* front: filled */
+  edge_triangle(5, 50, GL_TRUE, 30, 60, GL_FALSE, 30, 50, GL_TRUE); /* back: points */
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  GLint n = glRenderMode(GL_RENDER);
+  glLoadIdentity();
+  start_rows();
+  show_feedback(n, GL_3D, fb);
+}
+
 #define RM(nm, w, h, fn, desc)                                                       \
   {                                                                                  \
     .name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
@@ -574,5 +642,22 @@ const scene render_mode_scenes[] = {
     RM("feedback_overflow", 96, 64, draw_feedback_overflow,
        "A feedback buffer of 13 values: glRenderMode returns -1, the values that fit are kept "
        "(§5.3)."),
+    RM("feedback_pixel_tokens", 96, 64, draw_feedback_pixel_tokens,
+       "glDrawPixels and glCopyPixels (colour and depth) in feedback: DRAW_PIXEL_TOKEN and "
+       "COPY_PIXEL_TOKEN with the raster position, none while it is invalid (§5.3)."),
+    {.name = "feedback_polygon_mode",
+     .description = "Feedback of triangles, a quad and a clipped triangle in LINE mode and a "
+                    "back face in POINT mode: LINE_RESET_TOKEN/LINE_TOKEN per boundary edge and "
+                    "POINT_TOKEN per vertex starting one, edge flags honoured; a filled front "
+                    "face as POLYGON_TOKEN (§5.3, §3.5.4, §2.6.2).",
+     .width = 96,
+     .height = 96,
+     .format = OSMESA_RGBA,
+     .depth_bits = 16,
+     .draw = draw_feedback_polygon_mode,
+     .clear = SCENE_BG,
+     .deviation = "Mesa 22 (llvmpipe and softpipe) returns nothing at all for polygons in "
+                  "POINT or LINE mode; §5.3 feeds back the primitives that would be "
+                  "rasterized, which polygon mode makes points and lines (§3.5.4)."},
 };
 const int render_mode_scene_count = sizeof render_mode_scenes / sizeof render_mode_scenes[0];

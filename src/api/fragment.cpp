@@ -160,6 +160,20 @@ void exec_clear_color(Context& ctx, float r, float g, float b, float a) {
   ctx.color_buffer.color_clear_value = {clamp01(r), clamp01(g), clamp01(b), clamp01(a)};
 }
 
+// §4.2.2: in RGBA mode there is no index buffer to mask; the mask is kept
+// whole for the query and the attribute stack.
+void exec_index_mask(Context& ctx, GLuint mask) {
+  UTAHGL_OUTSIDE_BEGIN_END(ctx);
+  ctx.color_buffer.index_writemask = mask;
+}
+
+// §4.2.3: an index of unspecified fixed-point precision; with no index
+// bits to mask it to, kept as given.
+void exec_clear_index(Context& ctx, float index) {
+  UTAHGL_OUTSIDE_BEGIN_END(ctx);
+  ctx.color_buffer.index_clear_value = index;
+}
+
 void exec_clear_depth(Context& ctx, double depth) {
   UTAHGL_OUTSIDE_BEGIN_END(ctx);
   ctx.depth.depth_clear_value = clamp01(depth);
@@ -201,6 +215,8 @@ UTAHGL_EXPORT void APIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLc
 }
 
 UTAHGL_EXPORT void APIENTRY glClearDepth(GLclampd depth) { UTAHGL_LISTED(clear_depth, depth); }
+UTAHGL_EXPORT void APIENTRY glClearIndex(GLfloat c) { UTAHGL_LISTED(clear_index, c); }
+UTAHGL_EXPORT void APIENTRY glIndexMask(GLuint mask) { UTAHGL_LISTED(index_mask, mask); }
 UTAHGL_EXPORT void APIENTRY glClear(GLbitfield mask) { UTAHGL_LISTED(clear, mask); }
 
 UTAHGL_EXPORT void APIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {

@@ -10,6 +10,7 @@
 #include "framebuffer/pixel_store.h"
 #include "framebuffer/pixel_transfer.h"
 #include "framebuffer/read_pixels.h"
+#include "geometry/feedback.h"
 #include "raster/pixel_rectangle.h"
 
 namespace utahgl::api {
@@ -85,8 +86,6 @@ void transfer_and_draw(Context& ctx, PixelGroups&& groups) {
     record_error(ctx, GL_OUT_OF_MEMORY);
     return;
   }
-  // Hook for feedback and selection (§5.2-5.3): in those render modes a
-  // pixel rectangle yields a DRAW_PIXEL_TOKEN / COPY_PIXEL_TOKEN instead.
   raster::draw_pixels(ctx, groups);
 }
 
@@ -162,6 +161,7 @@ std::shared_ptr<const PixelGroups> capture_pixels(Context& ctx, GLsizei width, G
 void exec_draw_pixels(Context& ctx, GLsizei width, GLsizei height, GLenum format, GLenum type,
                       const std::shared_ptr<const PixelGroups>& image) {
   if (!valid_draw(ctx, width, height, format, type)) return;
+  if (geometry::divert_raster_command(ctx, GL_DRAW_PIXEL_TOKEN)) return;  // §5.2-5.3
   if (!image || !ctx.raster_position.valid) return;
   try {
     transfer_and_draw(ctx, PixelGroups(*image));
@@ -183,6 +183,7 @@ void exec_copy_pixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei hei
   const Framebuffer* read = ctx.read_framebuffer;
   const bool missing = !has_buffer(read, kind) || !has_buffer(ctx.draw_framebuffer, kind);
   if (reject(ctx, missing, GL_INVALID_OPERATION)) return;
+  if (geometry::divert_raster_command(ctx, GL_COPY_PIXEL_TOKEN)) return;  // §5.2-5.3
   if (!ctx.raster_position.valid || read == nullptr || width == 0 || height == 0) return;
   const size_t pixels = static_cast<size_t>(read->width) * static_cast<size_t>(read->height);
   const bool readable = kind == GroupKind::kColor   ? read->color.origin != nullptr
@@ -241,6 +242,8 @@ UTAHGL_EXPORT void APIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum f
     if (compile<Op::draw_pixels>(*ctx, width, height, format, type, std::move(image))) return;
   }
   if (!valid_draw(*ctx, width, height, format, type)) return;
+  // §5.2-5.3: in SELECT and FEEDBACK mode nothing is read or drawn.
+  if (geometry::divert_raster_command(*ctx, GL_DRAW_PIXEL_TOKEN)) return;
   const raster::GroupRect rect = raster::visible_groups(*ctx, width, height);
   if (rect.empty()) return;
   if (auto groups = unpack_or_fail(*ctx, width, height, format, type, pixels, rect)) {

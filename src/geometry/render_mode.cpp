@@ -17,6 +17,49 @@ ClipPlanes view_volume(ClipPlanes planes) {
   return planes;
 }
 
+// §3.5.4: a polygon in POINT or LINE mode, as draw_polygon rasterizes it:
+// the vertices that start a boundary edge, or the boundary edges in the
+// same order (a clipped polygon's from its first vertex on, a triangle's
+// from its closing edge on).
+template <typename Sink>
+void unfilled_polygon(GLenum mode, const Fan& fan, int n, const FanEdges& e, bool clipped,
+                      bool& reset, Sink& sink) {
+  if (mode == GL_POINT) {
+    for (int k = 0; k < n; ++k)
+      if (e.edge[k]) sink.point(fan[k]);
+    return;
+  }
+  for (int i = 0, k = clipped ? 0 : n - 1; i < n; ++i, k = (k + 1) % n) {
+    if (!e.edge[k]) continue;
+    sink.line({fan[k], fan[(k + 1) % n]}, reset);
+    reset = false;
+  }
+}
+
+// The triangles of a draw; a sink with kPolygonMode sees an unfilled one as
+// its points or lines, whose stipple carries on through the whole draw.
+template <typename Sink>
+void walk_polygons(const PrimitiveSetup& setup, const Workspace& ws, Sink& sink) {
+  const std::vector<uint32_t>& e = ws.elements;
+  const bool unfilled = Sink::kPolygonMode && setup.unfilled();
+  Fan fan;
+  FanEdges edges;
+  bool reset = true;
+  for (size_t i = 0; i + 3 < e.size(); i += 4) {
+    if (unfilled) edges.boundary = ws.edges[i / 4];
+    const int n = process_triangle(setup, ws, &e[i], fan, unfilled ? &edges : nullptr);
+    if (n == 0) continue;
+    const GLenum polygon_mode = unfilled ? setup.polygon_mode[edges.facing] : GL_FILL;
+    if (polygon_mode == GL_FILL) {
+      sink.polygon(fan, n);
+      continue;
+    }
+    const uint32_t* v = &e[i];
+    const bool clipped = (ws.clip_codes[v[0]] | ws.clip_codes[v[1]] | ws.clip_codes[v[2]]) != 0;
+    unfilled_polygon(polygon_mode, fan, n, edges, clipped, reset, sink);
+  }
+}
+
 // Walks the primitives as rasterization would see them. A line starts the
 // stipple pattern anew (§3.4.2) when it is an independent segment or the
 // first segment drawn of a strip or loop.
@@ -40,17 +83,14 @@ void walk(GLenum mode, const PrimitiveSetup& setup, const Workspace& ws, Sink& s
       }
       break;
     }
-    default: {
-      Fan fan;
-      for (size_t i = 0; i + 3 < e.size(); i += 4) {
-        const int n = process_triangle(setup, ws, &e[i], fan);
-        if (n > 0) sink.polygon(fan, n);
-      }
-    }
+    default: walk_polygons(setup, ws, sink);
   }
 }
 
+// §5.2: a polygon that reaches the clip volume hits whatever its polygon
+// mode; the hit's depths are those of all its (clipped) vertices.
 struct SelectSink {
+  static constexpr bool kPolygonMode = false;
   SelectionState& s;
   void point(const raster::Vertex& p) { record_hit(s, p.z); }
   void line(const std::array<raster::Vertex, 2>& l, bool) {
@@ -62,8 +102,10 @@ struct SelectSink {
   }
 };
 
-// §5.3, table 5.3: the tokens.
+// §5.3, table 5.3: the tokens. Polygons come after their polygon mode: a
+// polygon token only for the FILL mode.
 struct FeedbackSink {
+  static constexpr bool kPolygonMode = true;
   FeedbackState& f;
   void point(const raster::Vertex& p) {
     feedback_token(f, GL_POINT_TOKEN);

@@ -233,6 +233,10 @@ struct ColorBufferState {
   GLenum logic_op_mode = GL_COPY;
   glm::vec4 color_clear_value{0.0f, 0.0f, 0.0f, 0.0f};
   std::array<bool, 4> color_writemask{true, true, true, true};
+  // §4.2.2-4.2.3: colour index state, kept (and pushed) in RGBA mode too,
+  // where no buffer holds indices.
+  float index_clear_value = 0.0f;
+  GLuint index_writemask = ~0u;
   bool dither = true;
 };
 

@@ -38,6 +38,13 @@ UTAHGL_GET(GL_SECONDARY_COLOR_ARRAY_TYPE, kInt, c.vertex_array[kSecondaryColorAr
 UTAHGL_GET(GL_SECONDARY_COLOR_ARRAY_STRIDE, kInt, c.vertex_array[kSecondaryColorArray].stride)
 UTAHGL_GET(GL_FOG_COORDINATE_ARRAY_TYPE, kInt, c.vertex_array[kFogCoordArray].type)
 UTAHGL_GET(GL_FOG_COORDINATE_ARRAY_STRIDE, kInt, c.vertex_array[kFogCoordArray].stride)
+// EXT_vertex_array: the pointer commands' counts are not kept; 0, as Mesa answers.
+UTAHGL_GET(GL_VERTEX_ARRAY_COUNT_EXT, kInt, 0)
+UTAHGL_GET(GL_NORMAL_ARRAY_COUNT_EXT, kInt, 0)
+UTAHGL_GET(GL_COLOR_ARRAY_COUNT_EXT, kInt, 0)
+UTAHGL_GET(GL_INDEX_ARRAY_COUNT_EXT, kInt, 0)
+UTAHGL_GET(GL_TEXTURE_COORD_ARRAY_COUNT_EXT, kInt, 0)
+UTAHGL_GET(GL_EDGE_FLAG_ARRAY_COUNT_EXT, kInt, 0)
 
 // Table 6.8 (1.5): buffer object bindings, the per-array ones as set with the pointer.
 UTAHGL_GET(GL_ARRAY_BUFFER_BINDING, kInt, c.vertex_array.array_buffer)
@@ -110,6 +117,8 @@ UTAHGL_GET(GL_BLEND_COLOR, kNormalized, c.color_buffer.blend_color)
 UTAHGL_GET(GL_LOGIC_OP_MODE, kInt, c.color_buffer.logic_op_mode)
 UTAHGL_GET(GL_COLOR_CLEAR_VALUE, kNormalized, c.color_buffer.color_clear_value)
 UTAHGL_GET(GL_COLOR_WRITEMASK, kBool, c.color_buffer.color_writemask)
+UTAHGL_GET(GL_INDEX_CLEAR_VALUE, kFloat, c.color_buffer.index_clear_value)
+UTAHGL_GET(GL_INDEX_WRITEMASK, kInt, static_cast<GLint>(c.color_buffer.index_writemask))  // the bits
 
 UTAHGL_GET(GL_PACK_SWAP_BYTES, kBool, c.pack.swap_bytes)
 UTAHGL_GET(GL_PACK_LSB_FIRST, kBool, c.pack.lsb_first)

@@ -25,7 +25,8 @@ TEST_F(ApiExtensions, EveryListedCommandResolvesByName) {
   EXPECT_GE(count, 9);
   for (const char* f :
        {"glBindBufferARB", "glGenQueriesARB", "glWindowPos2iARB", "glSecondaryColor3fEXT",
-        "glMultiDrawArraysEXT", "glDrawRangeElementsEXT", "glLoadTransposeMatrixfARB"})
+        "glMultiDrawArraysEXT", "glDrawRangeElementsEXT", "glLoadTransposeMatrixfARB",
+        "glVertexPointerEXT", "glEdgeFlagPointerEXT", "glDrawArraysEXT", "glGetPointervEXT"})
     EXPECT_NE(OSMesaGetProcAddress(f), nullptr) << f;
 }
 
@@ -51,6 +52,48 @@ TEST_F(ApiExtensions, ArbWindowPosSetsTheRasterPosition) {
   const std::vector<float> pos = GetFloats(GL_CURRENT_RASTER_POSITION, 4);
   EXPECT_FLOAT_EQ(pos[0], 5.0f);
   EXPECT_FLOAT_EQ(pos[1], 6.0f);
+}
+
+// EXT_vertex_array: the core arrays; the pointer commands' count is ignored.
+TEST_F(ApiExtensions, ExtVertexArrayIsTheCoreArrays) {
+  EXPECT_NE(extensions().find("GL_EXT_vertex_array"), std::string::npos);
+  const float vertices[6] = {-1, -1, 1, -1, -1, 1};
+  const float colors[9] = {0, 1, 0, 0, 1, 0, 0, 1, 0};
+  const GLboolean flags[3] = {GL_TRUE, GL_TRUE, GL_TRUE};
+  glVertexPointerEXT(2, GL_FLOAT, 0, 3, vertices);
+  glColorPointerEXT(3, GL_FLOAT, 12, 1000, colors);  // any count
+  glNormalPointerEXT(GL_FLOAT, 0, 0, colors);
+  glTexCoordPointerEXT(1, GL_FLOAT, 4, 0, colors);
+  glIndexPointerEXT(GL_FLOAT, 8, 0, colors);
+  glEdgeFlagPointerEXT(0, 3, flags);
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+  EXPECT_EQ(GetInt(GL_VERTEX_ARRAY_SIZE_EXT), 2);
+  EXPECT_EQ(GetInt(GL_COLOR_ARRAY_STRIDE_EXT), 12);
+  EXPECT_EQ(GetInt(GL_TEXTURE_COORD_ARRAY_SIZE_EXT), 1);
+  EXPECT_EQ(GetInt(GL_INDEX_ARRAY_STRIDE_EXT), 8);
+  EXPECT_EQ(GetInt(GL_VERTEX_ARRAY_COUNT_EXT), 0);  // not kept (as Mesa answers)
+  EXPECT_EQ(GetInt(GL_COLOR_ARRAY_COUNT_EXT), 0);
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+  void* p = nullptr;
+  glGetPointervEXT(GL_VERTEX_ARRAY_POINTER_EXT, &p);
+  EXPECT_EQ(p, vertices);
+  glGetPointervEXT(GL_EDGE_FLAG_ARRAY_POINTER_EXT, &p);
+  EXPECT_EQ(p, flags);
+  glEnableClientState(GL_VERTEX_ARRAY_EXT);
+  glEnableClientState(GL_COLOR_ARRAY_EXT);
+  glDrawArraysEXT(GL_TRIANGLES, 0, 3);
+  EXPECT_EQ(Pixel(2, 2), (std::array<uint8_t, 4>{0, 255, 0, 255}));
+  glBegin(GL_POINTS);
+  glArrayElementEXT(2);
+  glEnd();
+  EXPECT_EQ(GetFloats(GL_CURRENT_COLOR, 4)[1], 1.0f);
+  // The core commands' errors.
+  glVertexPointerEXT(2, GL_FLOAT, -1, 3, vertices);
+  EXPECT_GL_ERROR(GL_INVALID_VALUE);
+  glDrawArraysEXT(GL_TRIANGLES, 0, -1);
+  EXPECT_GL_ERROR(GL_INVALID_VALUE);
+  glGetPointervEXT(GL_VERTEX_ARRAY_SIZE_EXT, &p);
+  EXPECT_GL_ERROR(GL_INVALID_ENUM);
 }
 
 }  // namespace

@@ -354,6 +354,217 @@ TEST_F(RenderMode, FeedbackBitmapAndOverflow) {
   EXPECT_EQ(pixels_, std::vector<uint8_t>(kW * kH * 4, 0));  // nothing drawn
 }
 
+// §5.3: DrawPixels and CopyPixels return their token and the raster
+// position instead of drawing; with an invalid raster position, nothing.
+TEST_F(RenderMode, FeedbackPixelRectangles) {
+  std::array<GLfloat, 32> fb;
+  fb.fill(-7.0f);
+  const std::array<GLubyte, 16> image = {255, 255, 255, 255, 255, 255, 255, 255,
+                                         255, 255, 255, 255, 255, 255, 255, 255};
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+  glEndList();
+  glFeedbackBuffer(static_cast<GLsizei>(fb.size()), GL_3D, fb.data());
+  glRenderMode(GL_FEEDBACK);
+  glRasterPos3f(4, 6, 0.5f);
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);  // nothing is read
+  glCopyPixels(0, 0, 2, 2, GL_COLOR);
+  glCopyPixels(0, 0, 0, 0, GL_DEPTH);  // as a DrawPixels of nothing
+  glCallList(list);
+  // Failed commands return nothing.
+  glDrawPixels(2, 2, GL_RGBA, GL_FLOAT + 100, image.data());
+  EXPECT_GL_ERROR(GL_INVALID_ENUM);
+  glCopyPixels(0, 0, 2, 2, GL_STENCIL);  // no stencil buffer
+  EXPECT_GL_ERROR(GL_INVALID_OPERATION);
+  glRasterPos2f(-4, 6);  // invalid
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+  glCopyPixels(0, 0, 2, 2, GL_COLOR);
+  const float d = GL_DRAW_PIXEL_TOKEN, c = GL_COPY_PIXEL_TOKEN;
+  const std::vector<float> expected = {d, 4,     6, 0.25f, d, 4,     6, 0.25f, c, 4,
+                                       6, 0.25f, c, 4,     6, 0.25f, d, 4,     6, 0.25f};
+  const GLint n = glRenderMode(GL_RENDER);
+  ASSERT_EQ(n, static_cast<GLint>(expected.size()));
+  for (size_t i = 0; i < expected.size(); ++i) EXPECT_FLOAT_EQ(fb[i], expected[i]) << i;
+  EXPECT_EQ(fb[n], -7.0f);
+  EXPECT_EQ(pixels_, std::vector<uint8_t>(kW * kH * 4, 0));  // nothing drawn
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
+// §5.2: only RasterPos and primitives hit; pixel rectangles and bitmaps
+// draw nothing in selection and record no hit.
+TEST_F(RenderMode, PixelRectanglesMakeNoHits) {
+  std::array<GLuint, 8> sel;
+  sel.fill(0xdeadbeef);
+  const std::array<GLubyte, 16> image = {255, 255, 255, 255, 255, 255, 255, 255,
+                                         255, 255, 255, 255, 255, 255, 255, 255};
+  const GLubyte bits[2] = {0xc0, 0xc0};
+  glRasterPos2f(4, 6);
+  glSelectBuffer(static_cast<GLsizei>(sel.size()), sel.data());
+  glRenderMode(GL_SELECT);
+  glPushName(1);
+  glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+  glCopyPixels(0, 0, 2, 2, GL_COLOR);
+  glBitmap(2, 2, 0, 0, 1, 0, bits);
+  EXPECT_EQ(glRenderMode(GL_RENDER), 0);
+  EXPECT_EQ(sel[0], 0xdeadbeefu);
+  EXPECT_EQ(pixels_, std::vector<uint8_t>(kW * kH * 4, 0));
+  EXPECT_FLOAT_EQ(GetFloats(GL_CURRENT_RASTER_POSITION, 4)[0], 5.0f);  // the bitmap moved it
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
+void Triangle(const std::array<float, 6>& xy, const std::array<GLboolean, 3>& edge_flags) {
+  glBegin(GL_TRIANGLES);
+  for (int k = 0; k < 3; ++k) {
+    glEdgeFlag(edge_flags[k]);
+    glVertex2f(xy[2 * k], xy[2 * k + 1]);
+  }
+  glEnd();
+  glEdgeFlag(GL_TRUE);
+}
+
+// §3.5.4, §5.3: a polygon in LINE mode returns its boundary edges (edge
+// flags, §2.6.2) as lines, in POINT mode the vertices starting one as
+// points; the stipple is reset at Begin only. Mesa 22.3 returns nothing for
+// unfilled polygons in feedback (llvmpipe and softpipe alike).
+TEST_F(RenderMode, FeedbackUnfilledPolygons) {
+  std::array<GLfloat, 128> fb;
+  fb.fill(-7.0f);
+  const std::array<float, 6> ccw = {2, 2, 10, 2, 10, 10}, cw = {2, 2, 2, 10, 10, 2};
+  glFeedbackBuffer(static_cast<GLsizei>(fb.size()), GL_2D, fb.data());
+  glRenderMode(GL_FEEDBACK);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  Triangle(ccw, {GL_TRUE, GL_TRUE, GL_TRUE});   // from the closing edge on
+  Triangle(ccw, {GL_TRUE, GL_FALSE, GL_TRUE});  // v1 starts no boundary edge
+  Triangle(ccw, {GL_FALSE, GL_FALSE, GL_FALSE});
+  glBegin(GL_QUADS);  // two triangles, one reset
+  glVertex2f(2, 2);
+  glVertex2f(10, 2);
+  glVertex2f(10, 10);
+  glVertex2f(2, 10);
+  glEnd();
+  glPolygonMode(GL_FRONT, GL_FILL);
+  glPolygonMode(GL_BACK, GL_POINT);
+  Triangle(ccw, {GL_TRUE, GL_TRUE, GL_FALSE});  // front: filled
+  Triangle(cw, {GL_TRUE, GL_FALSE, GL_TRUE});   // back: points
+  const float r = GL_LINE_RESET_TOKEN, l = GL_LINE_TOKEN, p = GL_POINT_TOKEN;
+  const std::vector<float> expected = {r,
+                                       10,
+                                       10,
+                                       2,
+                                       2,
+                                       l,
+                                       2,
+                                       2,
+                                       10,
+                                       2,
+                                       l,
+                                       10,
+                                       2,
+                                       10,
+                                       10,  // all edges
+                                       r,
+                                       10,
+                                       10,
+                                       2,
+                                       2,
+                                       l,
+                                       2,
+                                       2,
+                                       10,
+                                       2,  // v0 and v2's
+                                       r,
+                                       2,
+                                       10,
+                                       2,
+                                       2,
+                                       l,
+                                       2,
+                                       2,
+                                       10,
+                                       2,
+                                       l,
+                                       10,
+                                       2,
+                                       10,
+                                       10,
+                                       l,
+                                       10,
+                                       10,
+                                       2,
+                                       10,  // the quad
+                                       GL_POLYGON_TOKEN,
+                                       3,
+                                       2,
+                                       2,
+                                       10,
+                                       2,
+                                       10,
+                                       10,  // filled
+                                       p,
+                                       2,
+                                       2,
+                                       p,
+                                       10,
+                                       2};
+  const GLint n = glRenderMode(GL_RENDER);
+  ASSERT_EQ(n, static_cast<GLint>(expected.size()));
+  for (size_t i = 0; i < expected.size(); ++i) EXPECT_FLOAT_EQ(fb[i], expected[i]) << i;
+  EXPECT_EQ(fb[n], -7.0f);
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
+// §2.12: clipping makes the edge along the plane a boundary edge; a clipped
+// polygon's edges go from its first vertex on.
+TEST_F(RenderMode, FeedbackClippedUnfilledPolygon) {
+  std::array<GLfloat, 64> fb;
+  fb.fill(-7.0f);
+  glFeedbackBuffer(static_cast<GLsizei>(fb.size()), GL_2D, fb.data());
+  glRenderMode(GL_FEEDBACK);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  Triangle({8, 2, 24, 2, 8, 10}, {GL_TRUE, GL_TRUE, GL_FALSE});  // clipped at x = 16
+  glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+  Triangle({8, 2, 24, 2, 8, 10}, {GL_FALSE, GL_TRUE, GL_TRUE});
+  const float r = GL_LINE_RESET_TOKEN, l = GL_LINE_TOKEN, p = GL_POINT_TOKEN;
+  const std::vector<float> expected = {r, 8, 2,  16, 2,  l, 16, 2,  16, 6, l, 16,
+                                       6, 8, 10, p,  16, 2, p,  16, 6,  p, 8, 10};
+  const GLint n = glRenderMode(GL_RENDER);
+  ASSERT_EQ(n, static_cast<GLint>(expected.size()));
+  for (size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(fb[i], expected[i], 1e-4) << i;
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
+// §5.2: selection comes before polygon mode: an unfilled polygon hits with
+// the depths of its vertices, whatever its edge flags.
+TEST_F(RenderMode, UnfilledPolygonsHit) {
+  std::array<GLuint, 16> sel;
+  sel.fill(0xdeadbeef);
+  glSelectBuffer(static_cast<GLsizei>(sel.size()), sel.data());
+  glRenderMode(GL_SELECT);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  glPushName(1);
+  glBegin(GL_TRIANGLES);
+  glEdgeFlag(GL_FALSE);
+  glVertex3f(2, 2, 0.5f);  // window z 0.25
+  glVertex3f(10, 2, 0.0f);
+  glVertex3f(10, 10, -0.5f);  // window z 0.75
+  glEnd();
+  glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+  glLoadName(2);
+  Quad(2, 2, 6, 6, 0.0f);
+  EXPECT_EQ(glRenderMode(GL_RENDER), 2);
+  EXPECT_EQ(sel[0], 1u);
+  EXPECT_HIT_DEPTH(sel[1], 0.25);
+  EXPECT_HIT_DEPTH(sel[2], 0.75);
+  EXPECT_EQ(sel[3], 1u);
+  EXPECT_EQ(sel[4], 1u);
+  EXPECT_HIT_DEPTH(sel[5], 0.5);
+  EXPECT_HIT_DEPTH(sel[6], 0.5);
+  EXPECT_EQ(sel[7], 2u);
+  EXPECT_EQ(sel[8], 0xdeadbeefu);
+}
+
 // §5.4: the name commands and PassThrough are compiled; RenderMode, SelectBuffer
 // and FeedbackBuffer execute at once.
 TEST_F(RenderMode, DisplayLists) {

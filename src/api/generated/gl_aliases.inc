@@ -69,4 +69,13 @@ UTAHGL_ALIAS(void, glSecondaryColor3uivEXT, glSecondaryColor3uiv, (const GLuint 
 UTAHGL_ALIAS(void, glSecondaryColor3usEXT, glSecondaryColor3us, (GLushort red, GLushort green, GLushort blue), (red, green, blue))
 UTAHGL_ALIAS(void, glSecondaryColor3usvEXT, glSecondaryColor3usv, (const GLushort *v), (v))
 UTAHGL_ALIAS(void, glSecondaryColorPointerEXT, glSecondaryColorPointer, (GLint size, GLenum type, GLsizei stride, const void *pointer), (size, type, stride, pointer))
-#define UTAHGL_EXTENSIONS "GL_ARB_occlusion_query GL_ARB_point_parameters GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color"
+UTAHGL_ALIAS(void, glArrayElementEXT, glArrayElement, (GLint i), (i))
+UTAHGL_ALIAS(void, glColorPointerEXT, glColorPointer, (GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer), (size, type, stride, pointer))
+UTAHGL_ALIAS(void, glDrawArraysEXT, glDrawArrays, (GLenum mode, GLint first, GLsizei count), (mode, first, count))
+UTAHGL_ALIAS(void, glEdgeFlagPointerEXT, glEdgeFlagPointer, (GLsizei stride, GLsizei count, const GLboolean *pointer), (stride, pointer))
+UTAHGL_ALIAS(void, glGetPointervEXT, glGetPointerv, (GLenum pname, void **params), (pname, params))
+UTAHGL_ALIAS(void, glIndexPointerEXT, glIndexPointer, (GLenum type, GLsizei stride, GLsizei count, const void *pointer), (type, stride, pointer))
+UTAHGL_ALIAS(void, glNormalPointerEXT, glNormalPointer, (GLenum type, GLsizei stride, GLsizei count, const void *pointer), (type, stride, pointer))
+UTAHGL_ALIAS(void, glTexCoordPointerEXT, glTexCoordPointer, (GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer), (size, type, stride, pointer))
+UTAHGL_ALIAS(void, glVertexPointerEXT, glVertexPointer, (GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer), (size, type, stride, pointer))
+#define UTAHGL_EXTENSIONS "GL_ARB_occlusion_query GL_ARB_point_parameters GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color GL_EXT_vertex_array"
