@@ -1,5 +1,8 @@
 /* utahgl conformance suite: polygon rasterization options (§3.5.4-§3.5.6): polygon modes per
  * face, edge flags, depth offset and the polygon stipple. */
+#define GL_GLEXT_PROTOTYPES 1
+#include <math.h>
+
 #include "scene.h"
 #include "shapes.h"
 
@@ -402,6 +405,194 @@ static void draw_line_mode_near(void) {
   glEnd();
 }
 
+/* --- polygon_mode_point_attenuated ----------------------------------------------------- */
+/* POINT-mode quads receding along the view axis (orthographic, so the eye distance is nearly
+ * |z_eye| everywhere, which is what Mesa attenuates with) with distance attenuation: each vertex
+ * takes its own derived size (§3.3, §3.5.4). */
+static void draw_point_attenuated(void) {
+  static const GLfloat attenuation[3] = {0.4f, 0.01f, 0.0f};
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(-1.0, 1.0, -1.0, 1.0, 1.0, 400.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+  glPointSize(9.0f); /* derived sizes 4.9 to 13.7, none near a half */
+  glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, attenuation);
+  glBegin(GL_QUADS);
+  for (int i = 0; i < 4; ++i) {
+    const float z0 = -6.0f - 37.0f * (float)i, z1 = z0 - 17.0f;
+    const float x = -0.8f + 0.42f * (float)i;
+    glColor3f(1.0f, 0.3f + 0.15f * (float)i, 0.2f);
+    glVertex3f(x, -0.7f, z0);
+    glVertex3f(x + 0.3f, -0.7f, z0);
+    glVertex3f(x + 0.3f, 0.1f + 0.1f * (float)i, z1);
+    glVertex3f(x, 0.1f + 0.1f * (float)i, z1);
+  }
+  glEnd();
+  glBegin(GL_TRIANGLES);
+  glColor3f(0.3f, 0.9f, 1.0f);
+  glVertex3f(-0.7f, 0.5f, -3.0f);
+  glVertex3f(0.6f, 0.45f, -120.0f);
+  glVertex3f(-0.1f, 0.85f, -300.0f);
+  glEnd();
+}
+
+/* --- polygon_mode_line_stipple ------------------------------------------------------------ */
+/* LINE-mode polygons with a line stipple: the counter restarts with each polygon (a triangle of
+ * a series, strip or fan, a quad, the polygon of POLYGON) and runs on around its boundary edges,
+ * connected segments (§3.4.2, §3.5.4). The buffer is a power of two and every edge spans whole
+ * pixels along its major axis, so each adds exactly its length to the count. */
+static void line_polygon(GLenum mode, const float *xy, int n, float x0, float y0) {
+  glBegin(mode);
+  for (int i = 0; i < n; ++i) {
+    glColor3f(0.4f + 0.08f * (float)i, 1.0f - 0.07f * (float)i, 0.5f);
+    glVertex2f(x0 + xy[2 * i], y0 + xy[2 * i + 1]);
+  }
+  glEnd();
+}
+
+static const float strip_xy[] = {0, 0, 0, 18, 14, 0, 14, 18, 28, 0, 28, 18, 42, 0, 42, 18};
+
+static void line_stipple_frame(void) {
+  glViewport(0, 0, scene_w, scene_h);
+  pixel_ortho();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  glEnable(GL_LINE_STIPPLE);
+}
+
+static void draw_line_stipple_polygons(void) {
+  static const float triangles[] = {0, 0, 20, 0, 0, 22, 26, 0, 46, 0, 46, 19};
+  static const float quads[] = {0, 0, 21, 0, 21, 17, 0, 17, 27, 0, 50, 0, 50, 25, 27, 25};
+  static const float pentagon[] = {0, 0, 24, 0, 30, 14, 12, 26, -6, 14};
+  static const float fan[] = {0, 0, 24, 0, 20, 15, 8, 22, -5, 17};
+  line_stipple_frame();
+  glLineStipple(1, 0x0f3f);
+  line_polygon(GL_TRIANGLES, triangles, 6, 4.5f, 4.5f);
+  line_polygon(GL_QUADS, quads, 8, 62.5f, 4.5f);
+  glLineStipple(2, 0x3f27);
+  line_polygon(GL_POLYGON, pentagon, 5, 12.5f, 40.5f);
+  line_polygon(GL_TRIANGLE_STRIP, strip_xy, 8, 62.5f, 40.5f);
+  line_polygon(GL_TRIANGLE_FAN, fan, 5, 12.5f, 84.5f);
+  line_polygon(GL_QUAD_STRIP, strip_xy, 8, 62.5f, 84.5f);
+}
+
+/* --- polygon_smooth_* ------------------------------------------------------------------- */
+/* §3.5.3: with POLYGON_SMOOTH a polygon makes a fragment at every pixel its interior meets,
+ * its alpha multiplied by the area covered (§3.11 coverage). */
+static void smooth_vertex(float x, float y, float a) {
+  /* Colours affine in the position, so that any split of a quad interpolates alike. */
+  glColor4f(x / (float)scene_w, y / (float)scene_h, 0.6f, a);
+  glVertex2f(x, y);
+}
+
+/* Interior pixels: a smooth quad over the whole viewport (its edges lie outside), and smooth
+ * polygons seen only through scissor boxes inside them. The diagonals that split the quad and
+ * the polygons are not edges, so every pixel here is wholly covered: coverage 1 keeps alpha
+ * exactly, and the result is that of aliased polygons. */
+static void draw_smooth_interior(void) {
+  pixel_ortho();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_POLYGON_SMOOTH);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBegin(GL_QUADS);
+  smooth_vertex(-9.0f, -7.0f, 0.6f);
+  smooth_vertex((float)scene_w + 5.0f, -7.0f, 0.6f);
+  smooth_vertex((float)scene_w + 5.0f, (float)scene_h + 11.0f, 0.6f);
+  smooth_vertex(-9.0f, (float)scene_h + 11.0f, 0.6f);
+  glEnd();
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(20, 18, 40, 34);
+  glBegin(GL_POLYGON); /* a hexagon around (40, 35) */
+  for (int i = 0; i < 6; ++i) {
+    static const float px[6] = {40.0f, 68.3f, 71.0f, 42.0f, 9.5f, 12.0f};
+    static const float py[6] = {4.2f, 16.0f, 52.7f, 66.1f, 55.0f, 14.4f};
+    glColor4f(0.1f + 0.15f * (float)i, 0.9f - 0.1f * (float)i, 0.3f, 0.7f);
+    glVertex2f(px[i], py[i]);
+  }
+  glEnd();
+  glScissor(90, 20, 28, 60);
+  glBegin(GL_QUADS); /* a tilted quad with its own colours */
+  glColor4f(1.0f, 0.2f, 0.2f, 0.45f);
+  glVertex2f(90.3f, 6.1f);
+  glColor4f(0.2f, 1.0f, 0.2f, 0.8f);
+  glVertex2f(124.6f, 14.2f);
+  glColor4f(0.2f, 0.2f, 1.0f, 0.9f);
+  glVertex2f(118.1f, 90.4f);
+  glColor4f(1.0f, 1.0f, 0.2f, 0.3f);
+  glVertex2f(78.2f, 84.9f);
+  glEnd();
+}
+
+/* Front to back with SRC_ALPHA_SATURATE, ONE into a black, transparent buffer: each pixel takes
+ * what coverage is left, so shared and overlapping edges compose without seams. */
+static void draw_smooth_saturate(void) {
+  pixel_ortho();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_POLYGON_SMOOTH);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ONE);
+  glBegin(GL_TRIANGLES);
+  glColor4f(1.0f, 0.8f, 0.2f, 1.0f);
+  glVertex2f(8.3f, 10.6f);
+  glVertex2f(60.9f, 22.1f);
+  glVertex2f(21.4f, 70.2f);
+  glEnd();
+  glBegin(GL_TRIANGLE_FAN); /* behind it: a fan whose shared edges must not show */
+  glColor4f(0.2f, 0.6f, 1.0f, 1.0f);
+  glVertex2f(52.5f, 52.2f);
+  for (int i = 0; i < 7; ++i) {
+    static const float px[7] = {90.1f, 82.4f, 58.7f, 30.2f, 22.9f, 35.5f, 70.8f};
+    static const float py[7] = {40.3f, 78.6f, 90.1f, 84.4f, 55.0f, 24.2f, 18.9f};
+    glVertex2f(px[i], py[i]);
+  }
+  glEnd();
+  glBegin(GL_QUADS);
+  glColor4f(0.4f, 1.0f, 0.4f, 1.0f);
+  glVertex2f(70.2f, 4.4f);
+  glVertex2f(122.7f, 12.8f);
+  glVertex2f(118.3f, 60.1f);
+  glVertex2f(80.6f, 50.9f);
+  glEnd();
+}
+
+/* SRC_ALPHA, ONE_MINUS_SRC_ALPHA over the background: slivers, a thin quad and a polygon whose
+ * edges are all antialiased, its diagonals not. */
+static void draw_smooth_blend(void) {
+  pixel_ortho();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_POLYGON_SMOOTH);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBegin(GL_POLYGON);
+  for (int i = 0; i < 7; ++i) {
+    const float t = 0.8975979f * (float)i; /* 2 pi / 7 */
+    glColor4f(1.0f, 0.4f + 0.08f * (float)i, 0.2f, 1.0f);
+    glVertex2f(36.0f + 30.0f * cosf(t), 60.0f + 30.0f * sinf(t));
+  }
+  glEnd();
+  glBegin(GL_TRIANGLES);
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+  glVertex2f(74.2f, 6.3f);
+  glVertex2f(122.8f, 11.9f);
+  glVertex2f(75.1f, 9.8f);
+  glColor4f(0.3f, 1.0f, 0.6f, 0.8f);
+  glVertex2f(80.4f, 20.1f);
+  glVertex2f(84.9f, 90.7f);
+  glVertex2f(79.2f, 88.3f);
+  glEnd();
+  glBegin(GL_QUADS);
+  glColor4f(0.6f, 0.7f, 1.0f, 1.0f);
+  glVertex2f(92.6f, 24.3f);
+  glVertex2f(96.1f, 25.2f);
+  glVertex2f(118.4f, 86.6f);
+  glVertex2f(114.0f, 87.9f);
+  glEnd();
+}
+
 #define POLY(nm, w, h, depth, fn, desc)                                              \
   {                                                                                  \
     .name = nm, .description = desc, .width = w, .height = h, .format = OSMESA_RGBA, \
@@ -463,5 +654,38 @@ const scene polygon_scenes[] = {
     POLY("polygon_mode_clip_plane", 160, 128, 0, draw_line_mode_clip_plane,
          "A torus in LINE (front) and POINT (back) modes cut by a client clip plane: the "
          "edges along the plane are boundary edges (§2.12, §3.5.4)."),
+    POLY("polygon_mode_point_attenuated", 128, 128, 0, draw_point_attenuated,
+         "POINT-mode polygons with distance attenuation: each vertex is drawn with its own "
+         "derived point size (§3.3, §3.5.4)."),
+    POLY("polygon_mode_line_stipple", 128, 128, 0, draw_line_stipple_polygons,
+         "LINE-mode polygons with a line stipple: the counter restarts with every polygon (each "
+         "triangle of a series, strip or fan, each quad, the pentagon) and runs on around its "
+         "edges (§3.4.2, §3.5.4)."),
+    POLY("polygon_smooth_interior", 128, 96, 0, draw_smooth_interior,
+         "POLYGON_SMOOTH away from edges: wholly covered pixels keep their alpha (coverage 1), "
+         "and the diagonals splitting quads and polygons leave no seam (§3.5.3, §4.1.7)."),
+    {.name = "polygon_smooth_saturate",
+     .description = "Antialiased polygons drawn front to back with SRC_ALPHA_SATURATE, ONE: "
+                    "edges blend by their covered area, shared fan edges show no seam "
+                    "(§3.5.3, §4.1.7).",
+     .width = 128,
+     .height = 96,
+     .format = OSMESA_RGBA,
+     .draw = draw_smooth_saturate,
+     .deviation = "Mesa's llvmpipe ignores POLYGON_SMOOTH and draws the polygons aliased; §3.5.3 "
+                  "asks for a fragment wherever the polygon meets the pixel square, its alpha "
+                  "multiplied by the covered area.",
+     .clear = {0.0f, 0.0f, 0.0f, 0.0f}},
+    {.name = "polygon_smooth_blend",
+     .description = "Antialiased slivers, a thin quad and a heptagon blended with SRC_ALPHA, "
+                    "ONE_MINUS_SRC_ALPHA: edge pixels take the covered area as alpha (§3.5.3).",
+     .width = 128,
+     .height = 96,
+     .format = OSMESA_RGBA,
+     .draw = draw_smooth_blend,
+     .deviation = "Mesa's llvmpipe ignores POLYGON_SMOOTH and draws the polygons aliased; §3.5.3 "
+                  "asks for a fragment wherever the polygon meets the pixel square, its alpha "
+                  "multiplied by the covered area.",
+     .clear = SCENE_BG},
 };
 const int polygon_scene_count = sizeof polygon_scenes / sizeof polygon_scenes[0];

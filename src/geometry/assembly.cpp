@@ -7,6 +7,7 @@ using Elements = std::vector<uint32_t>;
 
 // Bits of FanEdges-style boundary masks: the edge from corner k to k + 1.
 constexpr uint8_t kE0 = 1, kE1 = 2, kE2 = 4, kAllEdges = kE0 | kE1 | kE2;
+constexpr uint8_t kFirst = kStartsPolygon;
 
 struct Sink {
   Elements& e;
@@ -50,19 +51,19 @@ void line_loop(uint32_t n, Sink& s) {
 }
 
 void triangles(uint32_t n, Sink& s) {
-  for (uint32_t i = 0; i + 2 < n; i += 3) s.triangle(i, i + 1, i + 2, i + 2, kAllEdges);
+  for (uint32_t i = 0; i + 2 < n; i += 3) s.triangle(i, i + 1, i + 2, i + 2, kAllEdges | kFirst);
 }
 
 // Odd triangles swap their first two vertices so all keep one winding.
 void triangle_strip(uint32_t n, Sink& s) {
   for (uint32_t i = 0; i + 2 < n; ++i) {
     const uint32_t odd = i & 1u;
-    s.triangle(i + odd, i + 1 - odd, i + 2, i + 2, kAllEdges, false);
+    s.triangle(i + odd, i + 1 - odd, i + 2, i + 2, kAllEdges | kFirst, false);
   }
 }
 
 void triangle_fan(uint32_t n, Sink& s) {
-  for (uint32_t i = 1; i + 1 < n; ++i) s.triangle(0, i, i + 1, i + 1, kAllEdges, false);
+  for (uint32_t i = 1; i + 1 < n; ++i) s.triangle(0, i, i + 1, i + 1, kAllEdges | kFirst, false);
 }
 
 // Split along the diagonal from the first to the third vertex, as llvmpipe
@@ -71,10 +72,10 @@ void triangle_fan(uint32_t n, Sink& s) {
 void quads(uint32_t n, Sink& s, QuadDiagonal diagonal) {
   for (uint32_t i = 0; i + 3 < n; i += 4) {
     if (diagonal == QuadDiagonal::kPipeline) {
-      s.triangle(i, i + 1, i + 3, i + 3, kE0 | kE2);
+      s.triangle(i, i + 1, i + 3, i + 3, kE0 | kE2 | kFirst);
       s.triangle(i + 1, i + 2, i + 3, i + 3, kE0 | kE1);
     } else {
-      s.triangle(i, i + 1, i + 2, i + 3, kE0 | kE1);
+      s.triangle(i, i + 1, i + 2, i + 3, kE0 | kE1 | kFirst);
       s.triangle(i, i + 2, i + 3, i + 3, kE1 | kE2);
     }
   }
@@ -85,13 +86,13 @@ void quads(uint32_t n, Sink& s, QuadDiagonal diagonal) {
 void quad_strip(uint32_t n, Sink& s, QuadDiagonal diagonal) {
   for (uint32_t i = 0; i + 3 < n; i += 2) {
     if (diagonal == QuadDiagonal::kFirstThird) {
-      s.triangle(i, i + 1, i + 3, i + 3, kE0 | kE1, false);
+      s.triangle(i, i + 1, i + 3, i + 3, kE0 | kE1 | kFirst, false);
       s.triangle(i, i + 3, i + 2, i + 3, kE1 | kE2, false);
     } else if (diagonal == QuadDiagonal::kPipeline) {
-      s.triangle(i + 2, i, i + 3, i + 3, kE0 | kE2, false);
+      s.triangle(i + 2, i, i + 3, i + 3, kE0 | kE2 | kFirst, false);
       s.triangle(i, i + 1, i + 3, i + 3, kE0 | kE1, false);
     } else {
-      s.triangle(i, i + 1, i + 2, i + 3, kE0 | kE2, false);
+      s.triangle(i, i + 1, i + 2, i + 3, kE0 | kE2 | kFirst, false);
       s.triangle(i + 1, i + 3, i + 2, i + 3, kE0 | kE1, false);
     }
   }
@@ -101,7 +102,7 @@ void quad_strip(uint32_t n, Sink& s, QuadDiagonal diagonal) {
 void polygon(uint32_t n, Sink& s) {
   for (uint32_t i = 1; i + 1 < n; ++i) {
     uint8_t boundary = kE0;
-    if (i == 1) boundary |= kE2;
+    if (i == 1) boundary |= kE2 | kFirst;
     if (i + 2 == n) boundary |= kE1;
     s.triangle(i, i + 1, 0, 0, boundary);
   }

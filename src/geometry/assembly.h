@@ -26,6 +26,10 @@ enum class QuadDiagonal { kFirstThird, kSecondFourth, kPipeline };
 // its corner k to corner k + 1 (mod 3). Diagonals that split quads and polygons
 // never are; an edge of a separate triangle, a quad or a polygon is when its
 // first vertex's edge flag is TRUE (§2.6.2); strips and fans ignore the flags.
+// Bit 3 marks the first triangle of each polygon (§3.5: each triangle of a
+// strip, fan or series; each quad; the polygon of POLYGON).
+inline constexpr uint8_t kStartsPolygon = 8;
+
 struct EdgeOutput {
   std::span<const uint8_t> flags;  // the vertices' edge flags; empty: all TRUE
   std::vector<uint8_t>& edges;

@@ -35,6 +35,7 @@ ClipVertex intersect(const ClipVertex& in, const ClipVertex& out, double d_in, d
   v.secondary = lerp(in.secondary, out.secondary, tf);
   v.texture_coords = lerp(in.texture_coords, out.texture_coords, tf);
   v.fog = in.fog + tf * (out.fog - in.fog);
+  v.point_size = in.point_size + tf * (out.point_size - in.point_size);
   return v;
 }
 

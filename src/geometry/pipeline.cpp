@@ -42,18 +42,26 @@ void offset_vertices(const raster::DrawState& ds, GLenum mode, Fan& fan, int n) 
   for (int k = 0; k < n; ++k) fan[k].z = std::clamp(fan[k].z + offset, 0.0f, 1.0f);
 }
 
-// §3.5.4: the one place a polygon becomes what its mode rasterizes. In LINE
-// mode its boundary edges go in Mesa's order: a clipped polygon's from its
-// first vertex on, a triangle's from its closing edge (corner 2 to 0) on.
+// The bits of the fan's edges that are edges of the polygon (not diagonals).
+uint32_t boundary_bits(const FanEdges& e, int n) {
+  uint32_t bits = 0;
+  for (int k = 0; k < n; ++k) bits |= uint32_t{e.edge[k]} << k;
+  return bits;
+}
+
+// §3.5.4: the one place a polygon becomes what its mode rasterizes. In POINT
+// mode its vertices take the point state, their sizes derived per vertex
+// (§3.3). In LINE mode its boundary edges go in Mesa's order: a clipped
+// polygon's from its first vertex on, a triangle's from its closing edge
+// (corner 2 to 0) on. FILL mode antialiases when `smooth` (§3.5.3), with the
+// outline of the quad or polygon the triangle belongs to when known.
 void draw_polygon(const raster::DrawState& ds, GLenum mode, Fan& fan, int n, const FanEdges& e,
-                  bool clipped, float point_size) {
+                  bool clipped, bool smooth, const raster::PolygonOutline* outline) {
   switch (mode) {
     case GL_POINT:
       offset_vertices(ds, mode, fan, n);
-      for (int k = 0; k < n; ++k) {
-        fan[k].point_size = point_size;
+      for (int k = 0; k < n; ++k)
         if (e.edge[k]) raster::point(ds, fan[k]);
-      }
       return;
     case GL_LINE:
       offset_vertices(ds, mode, fan, n);
@@ -61,25 +69,98 @@ void draw_polygon(const raster::DrawState& ds, GLenum mode, Fan& fan, int n, con
         if (e.edge[k]) raster::line(ds, fan[k], fan[(k + 1) % n]);
       return;
     default:
+      if (smooth) return raster::smooth_polygon(ds, fan.data(), n, boundary_bits(e, n), outline);
       for (int k = 2; k < n; ++k) raster::triangle(ds, fan[0], fan[k - 1], fan[k]);
       return;
   }
 }
 
+// How a draw's quads and polygons were split into triangles (assemble()).
+struct Split {
+  GLenum mode;
+  QuadDiagonal diagonal;
+  uint32_t count;  // vertices in the batch
+};
+
+// The batch vertices of the quad or polygon that triangle t belongs to, in
+// order from the apex of the fan of triangles it was split into, and the
+// triangle's place in that fan; 0 for separate triangles (and polygons of
+// more than raster::kMaxOutline vertices).
+int split_polygon(const Split& split, size_t t, uint32_t* out, int* piece) {
+  const uint32_t q = static_cast<uint32_t>(t / 2);
+  *piece = static_cast<int>(t % 2);
+  auto set = [out](uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+    out[0] = a, out[1] = b, out[2] = c, out[3] = d;
+    return 4;
+  };
+  switch (split.mode) {
+    case GL_QUADS:  // (v0 v1 v2, v0 v2 v3) or (v0 v1 v3, v1 v2 v3)
+      if (split.diagonal == QuadDiagonal::kPipeline)
+        return set(4 * q + 3, 4 * q, 4 * q + 1, 4 * q + 2);
+      return set(4 * q, 4 * q + 1, 4 * q + 2, 4 * q + 3);
+    case GL_QUAD_STRIP: {  // quad a b c d = v2q, v2q+1, v2q+3, v2q+2
+      const uint32_t a = 2 * q, b = a + 1, c = a + 3, d = a + 2;
+      if (split.diagonal == QuadDiagonal::kFirstThird) return set(a, b, c, d);
+      if (split.diagonal == QuadDiagonal::kPipeline) return set(c, d, a, b);
+      return set(d, a, b, c);
+    }
+    case GL_POLYGON:  // the fan (v_i, v_i+1, v_0)
+      if (split.count > static_cast<uint32_t>(raster::kMaxOutline)) return 0;
+      for (uint32_t k = 0; k < split.count; ++k) out[k] = k;
+      *piece = static_cast<int>(t);
+      return static_cast<int>(split.count);
+    default: return 0;
+  }
+}
+
+// §3.5.3: the window outline of triangle t's quad or polygon, when none of
+// its vertices needs clipping; else null.
+const raster::PolygonOutline* smooth_outline(const Split& split, const Workspace& ws, size_t t,
+                                             std::array<float, 2 * raster::kMaxOutline>& xy,
+                                             raster::PolygonOutline& outline) {
+  std::array<uint32_t, raster::kMaxOutline> v;
+  const int n = split_polygon(split, t, v.data(), &outline.piece);
+  for (int k = 0; k < n; ++k) {
+    if (ws.clip_codes[v[k]] != 0) return nullptr;
+    xy[2 * k] = ws.window[v[k]].x;
+    xy[2 * k + 1] = ws.window[v[k]].y;
+  }
+  outline.xy = xy.data();
+  outline.n = n;
+  return n > 0 ? &outline : nullptr;
+}
+
 void draw_triangles(const raster::DrawState& ds, const PrimitiveSetup& setup, const Workspace& ws,
-                    float point_size) {
-  const bool unfilled = setup.unfilled();
+                    const Split& split) {
+  const bool unfilled = setup.unfilled(), with_edges = setup.needs_edges();
   Fan fan;
   FanEdges edges;
+  std::array<float, 2 * raster::kMaxOutline> outline_xy;
+  raster::PolygonOutline outline;
   for (size_t i = 0; i + 3 < ws.elements.size(); i += 4) {
-    if (unfilled) edges.boundary = ws.edges[i / 4];
-    const int n = process_triangle(setup, ws, &ws.elements[i], fan, unfilled ? &edges : nullptr);
+    if (with_edges) edges.boundary = ws.edges[i / 4];
+    // §3.4.2: each polygon drawn in LINE mode starts the stipple afresh, as
+    // its own Begin would (and as Mesa does).
+    if (unfilled && (edges.boundary & kStartsPolygon)) raster::reset_line_stipple(ds);
+    const int n = process_triangle(setup, ws, &ws.elements[i], fan, with_edges ? &edges : nullptr);
     if (n == 0) continue;
     const GLenum mode = unfilled ? setup.polygon_mode[edges.facing] : GL_FILL;
     const uint32_t* v = &ws.elements[i];
     const bool clipped = (ws.clip_codes[v[0]] | ws.clip_codes[v[1]] | ws.clip_codes[v[2]]) != 0;
-    draw_polygon(ds, mode, fan, n, edges, clipped, point_size);
+    const bool smooth = setup.polygon_smooth && mode == GL_FILL;
+    draw_polygon(ds, mode, fan, n, edges, clipped, smooth,
+                 smooth ? smooth_outline(split, ws, i / 4, outline_xy, outline) : nullptr);
   }
+}
+
+// §3.5.4, §3.3: POINT-mode polygons' vertices take the size of points there.
+void derive_point_sizes(const Context& ctx, GLenum mode, const PrimitiveSetup& setup,
+                        const VertexBatch& batch, Workspace& ws) {
+  ws.point_size.clear();
+  if (elements_per_primitive(mode) != 4 || !setup.has_point_mode()) return;
+  const PointSizer size(ctx);
+  ws.point_size.resize(batch.size());
+  for (size_t v = 0; v < batch.size(); ++v) ws.point_size[v] = size(batch.position[v]);
 }
 
 // Mesa sends a draw through its draw pipeline, which splits quads otherwise,
@@ -104,24 +185,28 @@ void draw(Context& ctx, GLenum mode, const VertexBatch& batch, QuadDiagonal diag
   if (ctx.draw_framebuffer == nullptr) return;
   Workspace& ws = thread_workspace();
   const PrimitiveSetup setup = make_primitive_setup(ctx);
-  // A batch without its edge flags (none should come) draws every edge.
-  const bool flagged = batch.edge_flag.size() >= batch.size();
+  // A batch without its edge flags (none should come) draws every edge; they
+  // matter in the POINT and LINE modes only, POLYGON_SMOOTH needs the diagonals.
+  const bool flagged = batch.edge_flag.size() >= batch.size() && setup.unfilled();
   const EdgeOutput edges{
       flagged ? std::span<const uint8_t>(batch.edge_flag) : std::span<const uint8_t>(), ws.edges};
-  assemble(mode, static_cast<uint32_t>(batch.size()), ws.elements, diagonal,
-           setup.unfilled() ? &edges : nullptr);
+  const EdgeOutput* edge_output = setup.needs_edges() ? &edges : nullptr;
+  assemble(mode, static_cast<uint32_t>(batch.size()), ws.elements, diagonal, edge_output);
   if (ws.elements.empty()) return;
   process_vertices(ctx, batch, setup, ws);
+  derive_point_sizes(ctx, mode, setup, batch, ws);
   if (splits_as_pipeline(mode, diagonal, setup, ws)) {
-    assemble(mode, static_cast<uint32_t>(batch.size()), ws.elements, QuadDiagonal::kPipeline,
-             setup.unfilled() ? &edges : nullptr);
+    diagonal = QuadDiagonal::kPipeline;
+    assemble(mode, static_cast<uint32_t>(batch.size()), ws.elements, diagonal, edge_output);
   }
   if (ctx.render_mode.mode != GL_RENDER) return select_or_feed_back(ctx, mode, setup, ws);
   const raster::DrawState& ds = raster::prepare(ctx);
   switch (elements_per_primitive(mode)) {
     case 1: draw_points(ds, PointSizer(ctx), batch, ws); break;
     case 2: draw_lines(ds, setup, ws, mode == GL_LINES); break;
-    default: draw_triangles(ds, setup, ws, PointSizer(ctx).unattenuated()); break;
+    default:
+      draw_triangles(ds, setup, ws, {mode, diagonal, static_cast<uint32_t>(batch.size())});
+      break;
   }
 }
 

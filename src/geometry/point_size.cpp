@@ -27,7 +27,7 @@ float PointSizer::operator()(const glm::vec4& p) const {
     const float factor = attenuation_.x + d * (attenuation_.y + d * attenuation_.z);
     derived = factor > 0.0f ? size_ / std::sqrt(factor) : max_;  // NaN too: unbounded
   }
-  return attenuated_ ? std::min(std::max(derived, min_), max_) : unattenuated();
+  return std::min(std::max(derived, min_), max_);
 }
 
 }  // namespace utahgl::geometry

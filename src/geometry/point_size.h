@@ -17,9 +17,6 @@ class PointSizer {
 
   // The derived size of a point at object position p.
   float operator()(const glm::vec4& p) const;
-  // The size without distance attenuation, for points that have no object
-  // position: the vertices of polygons in POINT mode (§3.5.4).
-  float unattenuated() const { return std::min(std::max(size_, min_), max_); }
 
  private:
   glm::mat4 modelview_;

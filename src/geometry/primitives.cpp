@@ -12,9 +12,13 @@ glm::vec4 secondary(const Workspace& ws, Face face, uint32_t i) {
 
 float fog(const Workspace& ws, uint32_t i) { return ws.fog.empty() ? 0.0f : ws.fog[i]; }
 
+float point_size(const Workspace& ws, uint32_t i) {
+  return ws.point_size.empty() ? 1.0f : ws.point_size[i];
+}
+
 raster::Vertex raster_vertex(const glm::vec4& window, const glm::vec4& primary,
-                             const glm::vec4& secondary, const glm::vec4& texture_coords,
-                             float fog) {
+                             const glm::vec4& secondary, const glm::vec4& texture_coords, float fog,
+                             float point_size) {
   raster::Vertex r;
   r.x = window.x;
   r.y = window.y;
@@ -24,13 +28,15 @@ raster::Vertex raster_vertex(const glm::vec4& window, const glm::vec4& primary,
   r.secondary_color = secondary;
   r.texture_coords = texture_coords;
   r.fog = fog;
+  r.point_size = point_size;
   return r;
 }
 
 // Batch vertex `i` coloured as vertex `colored_by` (itself unless flat shading).
 raster::Vertex raster_vertex(const Workspace& ws, Face face, uint32_t i, uint32_t colored_by) {
   return raster_vertex(ws.window[i], ws.colors[face].primary[colored_by],
-                       secondary(ws, face, colored_by), ws.texture_coords[i], fog(ws, i));
+                       secondary(ws, face, colored_by), ws.texture_coords[i], fog(ws, i),
+                       point_size(ws, i));
 }
 
 ClipVertex clip_vertex(const Workspace& ws, Face face, uint32_t i, uint32_t colored_by) {
@@ -39,12 +45,13 @@ ClipVertex clip_vertex(const Workspace& ws, Face face, uint32_t i, uint32_t colo
           secondary(ws, face, colored_by),
           ws.texture_coords[i],
           true,
-          fog(ws, i)};
+          fog(ws, i),
+          point_size(ws, i)};
 }
 
 raster::Vertex raster_vertex(const Viewport& viewport, const ClipVertex& v) {
   return raster_vertex(to_window(viewport, v.position), v.primary, v.secondary, v.texture_coords,
-                       v.fog);
+                       v.fog, v.point_size);
 }
 
 // §3.5.1: which way the triangle faces and which colours it takes; false
@@ -78,6 +85,7 @@ PrimitiveSetup make_primitive_setup(const Context& ctx) {
   s.flat = ctx.lighting.shade_model == GL_FLAT;
   s.polygon_mode = ctx.polygon.polygon_mode;
   s.polygon_stipple = ctx.polygon.polygon_stipple;
+  s.polygon_smooth = ctx.polygon.polygon_smooth;
   const TransformState& t = ctx.transform;
   add_client_planes(t.clip_plane, t.clip_plane_enabled, t.projection.top(), s.planes);
   return s;

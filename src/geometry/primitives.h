@@ -27,10 +27,16 @@ struct PrimitiveSetup {
   bool flat = false;       // §2.14.7: the provoking vertex colours the primitive
   std::array<GLenum, 2> polygon_mode{GL_FILL, GL_FILL};  // §3.5.4, by Face
   bool polygon_stipple = false;                          // §3.5.6
+  bool polygon_smooth = false;                           // §3.5.3
 
   bool unfilled() const {
     return polygon_mode[kFront] != GL_FILL || polygon_mode[kBack] != GL_FILL;
   }
+  bool has_point_mode() const {
+    return polygon_mode[kFront] == GL_POINT || polygon_mode[kBack] == GL_POINT;
+  }
+  // The polygon modes need the boundary edges, POLYGON_SMOOTH the diagonals.
+  bool needs_edges() const { return unfilled() || polygon_smooth; }
 };
 
 PrimitiveSetup make_primitive_setup(const Context& ctx);

@@ -28,7 +28,8 @@ struct Workspace {
   std::vector<uint16_t> clip_codes;  // ClipCode bits (ClipMask)
   std::vector<glm::vec4> window;     // x, y, z window coordinates and 1/w_clip
   std::vector<uint32_t> elements;    // assembled primitives (assembly.h)
-  std::vector<uint8_t> edges;        // their boundary edges, in POINT and LINE polygon modes
+  std::vector<uint8_t> edges;        // their boundary edges (polygon modes, POLYGON_SMOOTH)
+  std::vector<float> point_size;     // §3.3: derived sizes, filled only for POINT-mode polygons
 };
 
 // The calling thread's workspace.

@@ -2,6 +2,7 @@
 // (or inside the guard band), in window coordinates, with their colours final.
 #pragma once
 
+#include <cstdint>
 #include <glm/vec4.hpp>
 
 namespace utahgl {
@@ -33,6 +34,28 @@ const DrawState& prepare(Context& ctx);
 
 // §3.5: a filled polygon's triangle, with the polygon offset and stipple of ds.
 void triangle(const DrawState& ds, const Vertex& a, const Vertex& b, const Vertex& c);
+// §3.5.3: the quad or polygon an antialiased triangle was split from, when
+// it needs no clipping: its n vertices' window x, y (xy[2k], xy[2k + 1]) in
+// order from the apex of the fan of triangles it was split into; the triangle
+// is the fan's piece-th, between the diagonals to vertices piece + 1 and
+// piece + 2.
+inline constexpr int kMaxOutline = 64;
+struct PolygonOutline {
+  const float* xy = nullptr;
+  int n = 0;
+  int piece = 0;
+};
+
+// §3.5.3: a filled polygon while POLYGON_SMOOTH is on: the convex v[0..n-1]
+// (a triangle's clipped fan), every pixel it touches with its covered area as
+// coverage. Bit k of boundary_edges: the edge from v[k] to v[k + 1] is an edge
+// of the polygon; a clear bit marks a diagonal that splits a quad or polygon
+// into triangles, which is not antialiased. Given the outline (up to
+// kMaxOutline vertices), the pixels along diagonals take the whole polygon's
+// area exactly; without it, those at a diagonal's ends only that of the
+// triangle's side.
+void smooth_polygon(const DrawState& ds, const Vertex* v, int n, uint32_t boundary_edges,
+                    const PolygonOutline* outline);
 // A segment of the current line width; with LINE_STIPPLE on it continues the
 // stipple counter of the draw, which starts at 0 (§3.4.2: each Begin).
 void line(const DrawState& ds, const Vertex& a, const Vertex& b);

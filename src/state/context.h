@@ -149,6 +149,7 @@ struct PolygonState {
   GLenum front_face = GL_CCW;
   std::array<GLenum, 2> polygon_mode{GL_FILL, GL_FILL};  // §3.5.4, indexed by Face
   bool polygon_stipple = false;                          // §3.5.6
+  bool polygon_smooth = false;                           // §3.5.3 antialiasing
   float polygon_offset_factor = 0.0f;                    // §3.5.5
   float polygon_offset_units = 0.0f;
   bool polygon_offset_point = false;

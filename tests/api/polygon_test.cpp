@@ -282,5 +282,155 @@ TEST_F(Polygon, StippleMasksFillsFromTheWindowOrigin) {
   EXPECT_TRUE(Lit(3, 5));
 }
 
+TEST_F(Polygon, SmoothIsAnEnableOfThePolygonAndEnableGroups) {
+  EXPECT_FALSE(glIsEnabled(GL_POLYGON_SMOOTH));
+  glEnable(GL_POLYGON_SMOOTH);
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+  EXPECT_TRUE(glIsEnabled(GL_POLYGON_SMOOTH));
+  GLboolean b = GL_FALSE;
+  glGetBooleanv(GL_POLYGON_SMOOTH, &b);
+  EXPECT_EQ(b, GL_TRUE);
+  for (GLbitfield group : {GLbitfield{GL_POLYGON_BIT}, GLbitfield{GL_ENABLE_BIT}}) {
+    glPushAttrib(group);
+    glDisable(GL_POLYGON_SMOOTH);
+    EXPECT_FALSE(glIsEnabled(GL_POLYGON_SMOOTH));
+    glPopAttrib();
+    EXPECT_TRUE(glIsEnabled(GL_POLYGON_SMOOTH));
+  }
+  glPushAttrib(GL_LINE_BIT | GL_POLYGON_STIPPLE_BIT);  // neither holds it
+  glDisable(GL_POLYGON_SMOOTH);
+  glPopAttrib();
+  EXPECT_FALSE(glIsEnabled(GL_POLYGON_SMOOTH));
+  // Between Begin and End the enable fails and changes nothing.
+  glBegin(GL_TRIANGLES);
+  glEnable(GL_POLYGON_SMOOTH);
+  glEnd();
+  EXPECT_GL_ERROR(GL_INVALID_OPERATION);
+  EXPECT_FALSE(glIsEnabled(GL_POLYGON_SMOOTH));
+  // Compiled into a list, it takes effect when the list runs.
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glEnable(GL_POLYGON_SMOOTH);
+  glEndList();
+  EXPECT_FALSE(glIsEnabled(GL_POLYGON_SMOOTH));
+  glCallList(list);
+  EXPECT_TRUE(glIsEnabled(GL_POLYGON_SMOOTH));
+  glDeleteLists(list, 1);
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
+// The area of pixel (px, py) inside the convex polygon xy (counter-clockwise),
+// estimated from a 64 x 64 grid of sample points: a method independent of the
+// rasterizer's, accurate to about 64 / 4096 per edge crossing the pixel.
+double SampledArea(const std::vector<std::array<double, 2>>& xy, int px, int py) {
+  constexpr int kGrid = 64;
+  int inside = 0;
+  for (int j = 0; j < kGrid; ++j) {
+    for (int i = 0; i < kGrid; ++i) {
+      const double x = px + (i + 0.5) / kGrid, y = py + (j + 0.5) / kGrid;
+      bool in = true;
+      for (size_t k = 0; k < xy.size() && in; ++k) {
+        const auto& p = xy[k];
+        const auto& q = xy[(k + 1) % xy.size()];
+        in = (q[0] - p[0]) * (y - p[1]) - (q[1] - p[1]) * (x - p[0]) >= 0;
+      }
+      inside += in;
+    }
+  }
+  return static_cast<double>(inside) / (kGrid * kGrid);
+}
+
+// §3.5.3: with POLYGON_SMOOTH, the alpha each pixel keeps (the colour's alpha
+// is 1, blending off) is the area of it the polygon covers.
+void ExpectCoverage(const std::vector<uint8_t>& buffer,
+                    const std::vector<std::array<double, 2>>& xy) {
+  double total = 0, expected_total = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const double expected = SampledArea(xy, x, y);
+      const int alpha = buffer[(y * kW + x) * 4 + 3];
+      EXPECT_NEAR(alpha, 255.0 * expected, 5.0) << "pixel " << x << ", " << y;
+      total += alpha / 255.0;
+      expected_total += expected;
+    }
+  }
+  double twice_area = 0;  // the shoelace formula
+  for (size_t k = 0; k < xy.size(); ++k) {
+    const auto& p = xy[k];
+    const auto& q = xy[(k + 1) % xy.size()];
+    twice_area += p[0] * q[1] - q[0] * p[1];
+  }
+  EXPECT_NEAR(total, twice_area / 2, 0.25);
+  EXPECT_NEAR(expected_total, twice_area / 2, 0.25);
+}
+
+TEST_F(Polygon, SmoothCoverageIsTheCoveredArea) {
+  glEnable(GL_POLYGON_SMOOTH);
+  glColor4f(1, 1, 1, 1);
+  // Vertices on the 1/256 sub-pixel grid, so snapping moves none of them.
+  const std::vector<std::array<double, 2>> triangle = {{1.25, 2.5}, {14.75, 4.125}, {6.5, 13.875}};
+  glBegin(GL_TRIANGLES);
+  for (const auto& v : triangle) glVertex2d(v[0], v[1]);
+  glEnd();
+  ExpectCoverage(buffer_, triangle);
+  // A quad is one polygon: the diagonal splitting it is no edge.
+  glClear(GL_COLOR_BUFFER_BIT);
+  const std::vector<std::array<double, 2>> quad = {
+      {2.375, 1.75}, {13.5, 3.25}, {14.25, 12.625}, {1.5, 14.0}};
+  glBegin(GL_QUADS);
+  for (const auto& v : quad) glVertex2d(v[0], v[1]);
+  glEnd();
+  ExpectCoverage(buffer_, quad);
+  for (int i = 4; i < 11; ++i) EXPECT_EQ(buffer_[(i * kW + i) * 4 + 3], 255) << i;
+  // So is a hexagon, split into a fan of four triangles around its first vertex.
+  glClear(GL_COLOR_BUFFER_BIT);
+  const std::vector<std::array<double, 2>> hexagon = {{7.125, 0.75},  {13.5, 3.375}, {14.75, 9.5},
+                                                      {9.25, 15.125}, {2.5, 12.25},  {0.875, 5.0}};
+  glBegin(GL_POLYGON);
+  for (const auto& v : hexagon) glVertex2d(v[0], v[1]);
+  glEnd();
+  ExpectCoverage(buffer_, hexagon);
+}
+
+TEST_F(Polygon, SmoothHalfCoveredColumnHalvesAlpha) {
+  glEnable(GL_POLYGON_SMOOTH);
+  glColor4f(1, 1, 1, 1);
+  glRectf(-2.0f, -2.0f, 8.5f, kH + 2.0f);  // its right edge halves column 8
+  for (int y = 0; y < kH; ++y) {
+    EXPECT_EQ(buffer_[(y * kW + 7) * 4 + 3], 255);
+    EXPECT_NEAR(buffer_[(y * kW + 8) * 4 + 3], 127.5, 1.0);
+    EXPECT_EQ(buffer_[(y * kW + 9) * 4 + 3], 0);  // no fragment
+  }
+}
+
+TEST_F(Polygon, SmoothWhollyCoveredPixelsKeepTheirAlpha) {
+  glEnable(GL_POLYGON_SMOOTH);
+  const float alpha = 0.6f;
+  glColor4f(0.2f, 0.4f, 1.0f, alpha);
+  glRectf(-3.0f, -3.0f, kW + 3.0f, kH + 3.0f);
+  const int expected = static_cast<int>(alpha * 255.0f + 0.5f);  // 153, as without smoothing
+  for (int i = 0; i < kW * kH; ++i) ASSERT_EQ(buffer_[i * 4 + 3], expected) << i;
+}
+
+TEST_F(Polygon, SmoothTrianglesSaturateToFullCoverageFrontToBack) {
+  glEnable(GL_POLYGON_SMOOTH);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ONE);
+  glColor4f(1, 1, 1, 1);
+  // Two triangles sharing the edge (2, 1)-(14, 15): each pixel it crosses is
+  // shared, and their coverages add up to the whole pixel.
+  glBegin(GL_TRIANGLES);
+  glVertex2f(2, 1);
+  glVertex2f(14, 1);
+  glVertex2f(14, 15);
+  glVertex2f(2, 1);
+  glVertex2f(14, 15);
+  glVertex2f(2, 15);
+  glEnd();
+  for (int y = 2; y < 14; ++y) {
+    for (int x = 3; x < 13; ++x) EXPECT_GE(buffer_[(y * kW + x) * 4 + 3], 252) << x << ", " << y;
+  }
+}
+
 }  // namespace
 }  // namespace utahgl_test

@@ -90,22 +90,24 @@ std::vector<uint8_t> edges(GLenum mode, std::vector<uint8_t> flags,
   return out;
 }
 
+// Bit 3 (kStartsPolygon) marks the first triangle of each polygon (§3.5).
 TEST(Assembly, EdgeFlagsMarkTheStartOfBoundaryEdges) {
   // The second vertex's edge (v1 -> v2) is hidden.
-  EXPECT_EQ(edges(GL_TRIANGLES, {1, 0, 1}), (std::vector<uint8_t>{0b101}));
+  EXPECT_EQ(edges(GL_TRIANGLES, {1, 0, 1, 1, 1, 1}), (std::vector<uint8_t>{0b1101, 0b1111}));
   // Quads: the diagonal is never a boundary; v1 -> v2 hidden.
-  EXPECT_EQ(edges(GL_QUADS, {1, 0, 1, 1}), (std::vector<uint8_t>{0b001, 0b110}));
+  EXPECT_EQ(edges(GL_QUADS, {1, 0, 1, 1}), (std::vector<uint8_t>{0b1001, 0b110}));
   EXPECT_EQ(edges(GL_QUADS, {1, 0, 1, 1}, QuadDiagonal::kPipeline),
-            (std::vector<uint8_t>{0b101, 0b010}));
+            (std::vector<uint8_t>{0b1101, 0b010}));
   // A pentagon (v1 v2 v0), (v2 v3 v0), (v3 v4 v0): v3 -> v4 hidden.
-  EXPECT_EQ(edges(GL_POLYGON, {1, 1, 1, 0, 1}), (std::vector<uint8_t>{0b101, 0b001, 0b010}));
+  EXPECT_EQ(edges(GL_POLYGON, {1, 1, 1, 0, 1}), (std::vector<uint8_t>{0b1101, 0b001, 0b010}));
 }
 
 TEST(Assembly, StripsAndFansIgnoreEdgeFlags) {
-  EXPECT_EQ(edges(GL_TRIANGLE_STRIP, {0, 0, 0, 0}), (std::vector<uint8_t>{0b111, 0b111}));
-  EXPECT_EQ(edges(GL_TRIANGLE_FAN, {0, 0, 0, 0}), (std::vector<uint8_t>{0b111, 0b111}));
+  EXPECT_EQ(edges(GL_TRIANGLE_STRIP, {0, 0, 0, 0}), (std::vector<uint8_t>{0b1111, 0b1111}));
+  EXPECT_EQ(edges(GL_TRIANGLE_FAN, {0, 0, 0, 0}), (std::vector<uint8_t>{0b1111, 0b1111}));
   // A quad strip's quads show their four sides, not the diagonal.
-  EXPECT_EQ(edges(GL_QUAD_STRIP, {0, 0, 0, 0}), (std::vector<uint8_t>{0b011, 0b110}));
+  EXPECT_EQ(edges(GL_QUAD_STRIP, {0, 0, 0, 0, 0, 0}),
+            (std::vector<uint8_t>{0b1011, 0b110, 0b1011, 0b110}));
 }
 
 TEST(Assembly, QuadsSplitAsMesasPipeline) {
