@@ -143,7 +143,8 @@ PixelRect touched_pixels(const FixedPoint* p, int n, int margin, const PixelRect
 }
 
 // The whole polygon's edges for the coverage, and its diagonals' ends for
-// the ownership of pixels; false when the outline does not snap.
+// the ownership of pixels; false when the outline does not snap or a triangle
+// of its fan has no area (it would own pixels it cannot draw).
 bool add_outline(const DrawState& ds, const PolygonOutline& outline, Polygon& poly) {
   std::array<FixedPoint, kMaxOutline> q;
   const int n = outline.n;
@@ -151,8 +152,12 @@ bool add_outline(const DrawState& ds, const PolygonOutline& outline, Polygon& po
   for (int k = 0; k < n; ++k) {
     if (!snap(ds, outline.xy[2 * k], outline.xy[2 * k + 1], &q[k])) return false;
   }
-  for (int k = 2; k < n; ++k) twice_area += cross(q[0], q[k - 1], q[k]);
-  if (twice_area == 0) return false;
+  const int64_t first = cross(q[0], q[1], q[2]);
+  for (int k = 2; k < n; ++k) {
+    const int64_t a = cross(q[0], q[k - 1], q[k]);
+    if (a == 0 || (a > 0) != (first > 0)) return false;  // every piece turns one way
+    twice_area += a;
+  }
   poly.orientation = twice_area > 0 ? 1 : -1;
   for (int k = 0; k < n; ++k) {
     const FixedPoint a = q[k], b = q[(k + 1) % n];

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "api/gl_test.h"
@@ -430,6 +432,39 @@ TEST_F(Polygon, SmoothTrianglesSaturateToFullCoverageFrontToBack) {
   for (int y = 2; y < 14; ++y) {
     for (int x = 3; x < 13; ++x) EXPECT_GE(buffer_[(y * kW + x) * 4 + 3], 252) << x << ", " << y;
   }
+}
+
+TEST_F(Polygon, SmoothSurvivesBadAndClippedPolygons) {
+  glEnable(GL_POLYGON_SMOOTH);
+  glColor4f(1, 1, 1, 1);
+  const float nan = std::nanf(""), inf = std::numeric_limits<float>::infinity();
+  glBegin(GL_POLYGON);  // a vertex that is not a number
+  glVertex2f(1, 1);
+  glVertex2f(nan, 3);
+  glVertex2f(9, 12);
+  glVertex2f(2, 10);
+  glEnd();
+  glBegin(GL_QUADS);  // repeated vertices, no area, infinity
+  glVertex2f(3, 3);
+  glVertex2f(3, 3);
+  glVertex2f(3, 3);
+  glVertex2f(8, 8);
+  glVertex2f(1, 1);
+  glVertex2f(inf, 1);
+  glVertex2f(5, 9);
+  glVertex2f(1, 9);
+  glEnd();
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+  // A quad far beyond the guard band is clipped first: wholly covered pixels,
+  // the diagonal's included, keep their alpha.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBegin(GL_QUADS);
+  glVertex2f(-1e6f, -2.0f);
+  glVertex2f(1e6f, -2.0f);
+  glVertex2f(1e6f, kH + 1.0f);
+  glVertex2f(-1e6f, kH + 1.0f);
+  glEnd();
+  for (int i = 0; i < kW * kH; ++i) ASSERT_EQ(buffer_[i * 4 + 3], 255) << i;
 }
 
 }  // namespace
