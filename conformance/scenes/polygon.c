@@ -1,5 +1,5 @@
-/* utahgl conformance suite: polygon rasterization options (§3.5.4-§3.5.6): polygon modes per
- * face, edge flags, depth offset and the polygon stipple. */
+/* utahgl conformance suite: polygon rasterization options (§3.5.3-§3.5.6): antialiasing,
+ * polygon modes per face, edge flags, depth offset and the polygon stipple. */
 #define GL_GLEXT_PROTOTYPES 1
 #include <math.h>
 

@@ -1,4 +1,4 @@
-// Client clip planes (§2.12), polygon modes, offset and stipple (§3.5.4-§3.5.6):
+// Client clip planes (§2.12), polygon antialiasing, modes, offset and stipple (§3.5.3-§3.5.6):
 // their errors, state, display lists, attribute groups and pixels, through the
 // public API.
 #include <GL/gl.h>
