@@ -37,7 +37,8 @@ void unfilled_polygon(GLenum mode, const Fan& fan, int n, const FanEdges& e, boo
 }
 
 // The triangles of a draw; a sink with kPolygonMode sees an unfilled one as
-// its points or lines, whose stipple carries on through the whole draw.
+// its points or lines, whose stipple restarts with each polygon as it does in
+// rasterization (draw_triangles).
 template <typename Sink>
 void walk_polygons(const PrimitiveSetup& setup, const Workspace& ws, Sink& sink) {
   const std::vector<uint32_t>& e = ws.elements;
@@ -47,6 +48,7 @@ void walk_polygons(const PrimitiveSetup& setup, const Workspace& ws, Sink& sink)
   bool reset = true;
   for (size_t i = 0; i + 3 < e.size(); i += 4) {
     if (unfilled) edges.boundary = ws.edges[i / 4];
+    if (unfilled && (edges.boundary & kStartsPolygon)) reset = true;
     const int n = process_triangle(setup, ws, &e[i], fan, unfilled ? &edges : nullptr);
     if (n == 0) continue;
     const GLenum polygon_mode = unfilled ? setup.polygon_mode[edges.facing] : GL_FILL;

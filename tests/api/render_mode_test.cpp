@@ -379,7 +379,7 @@ TEST_F(RenderMode, FeedbackPixelRectangles) {
   ASSERT_EQ(n, static_cast<GLint>(expected.size()));
   for (size_t i = 0; i < expected.size(); ++i) EXPECT_FLOAT_EQ(fb[i], expected[i]) << i;
   EXPECT_EQ(fb[n], -7.0f);
-  EXPECT_EQ(pixels_, std::vector<uint8_t>(kW * kH * 4, 0));  // nothing drawn
+  EXPECT_EQ(Image(), std::vector<uint8_t>(kW * kH * 4, 0));  // nothing drawn
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
 
@@ -400,7 +400,7 @@ TEST_F(RenderMode, PixelRectanglesMakeNoHits) {
   glBitmap(2, 2, 0, 0, 1, 0, bits);
   EXPECT_EQ(glRenderMode(GL_RENDER), 0);
   EXPECT_EQ(sel[0], 0xdeadbeefu);
-  EXPECT_EQ(pixels_, std::vector<uint8_t>(kW * kH * 4, 0));
+  EXPECT_EQ(Image(), std::vector<uint8_t>(kW * kH * 4, 0));
   EXPECT_FLOAT_EQ(GetFloats(GL_CURRENT_RASTER_POSITION, 4)[0], 5.0f);  // the bitmap moved it
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
@@ -508,6 +508,28 @@ TEST_F(RenderMode, FeedbackUnfilledPolygons) {
 
 // §2.12: clipping makes the edge along the plane a boundary edge; a clipped
 // polygon's edges go from its first vertex on.
+// §3.4.2, §3.5.4: in LINE mode the stipple restarts with each polygon, so
+// each triangle of one glBegin(GL_TRIANGLES) opens with a reset token.
+TEST_F(RenderMode, FeedbackLineModeResetsPerPolygon) {
+  std::array<GLfloat, 64> fb;
+  fb.fill(-7.0f);
+  glFeedbackBuffer(static_cast<GLsizei>(fb.size()), GL_2D, fb.data());
+  glRenderMode(GL_FEEDBACK);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  glBegin(GL_TRIANGLES);
+  for (float x : {2.0f, 12.0f}) {
+    glVertex2f(x, 2);
+    glVertex2f(x + 8, 2);
+    glVertex2f(x + 8, 10);
+  }
+  glEnd();
+  ASSERT_EQ(glRenderMode(GL_RENDER), 30);  // 6 lines of 5 values
+  const float r = GL_LINE_RESET_TOKEN, l = GL_LINE_TOKEN;
+  const std::array<float, 6> tokens = {r, l, l, r, l, l};
+  for (size_t i = 0; i < tokens.size(); ++i) EXPECT_EQ(fb[5 * i], tokens[i]) << i;
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
 TEST_F(RenderMode, FeedbackClippedUnfilledPolygon) {
   std::array<GLfloat, 64> fb;
   fb.fill(-7.0f);
