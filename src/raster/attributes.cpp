@@ -59,6 +59,22 @@ fragment::Attributes triangle_attributes(const double (&x)[3], const double (&y)
   return a;
 }
 
+fragment::Attributes polygon_attributes(const Vertex* const (&v)[3], const FixedPoint (&p)[3],
+                                        bool secondary) {
+  double x[3], y[3];
+  for (int i = 0; i < 3; ++i) {
+    x[i] = v[i]->x;
+    y[i] = v[i]->y;
+  }
+  if ((x[1] - x[0]) * (y[2] - y[0]) == (x[2] - x[0]) * (y[1] - y[0])) {
+    for (int i = 0; i < 3; ++i) {
+      x[i] = static_cast<double>(p[i].x) / kSubpixelOne;
+      y[i] = static_cast<double>(p[i].y) / kSubpixelOne;
+    }
+  }
+  return triangle_attributes(x, y, v, secondary);
+}
+
 fragment::Attributes line_attributes(const Vertex& a, const Vertex& b, bool x_major,
                                      bool secondary) {
   const double sa = x_major ? a.x : a.y, sb = x_major ? b.x : b.y;

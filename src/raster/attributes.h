@@ -2,6 +2,7 @@
 #pragma once
 
 #include "fragment/fragment.h"
+#include "raster/coverage.h"
 #include "raster/raster.h"
 
 namespace utahgl::raster {
@@ -10,6 +11,12 @@ namespace utahgl::raster {
 // which must not be collinear; the secondary colour's only when `secondary`.
 fragment::Attributes triangle_attributes(const double (&x)[3], const double (&y)[3],
                                          const Vertex* const (&v)[3], bool secondary);
+
+// §3.5.1: the planes of a polygon's triangle from its corners' unsnapped
+// positions, as llvmpipe's setup takes them (for slivers the snapped ones, p,
+// tilt the planes visibly); from the snapped ones when those are collinear.
+fragment::Attributes polygon_attributes(const Vertex* const (&v)[3], const FixedPoint (&p)[3],
+                                        bool secondary);
 
 // §3.4.1: attributes vary along the major axis of the line only, as in
 // llvmpipe (and the wide-line rule of §3.4.2).

@@ -170,23 +170,11 @@ bool add_outline(const DrawState& ds, const PolygonOutline& outline, Polygon& po
   return true;
 }
 
-// §3.5.1: the attribute planes through the corners a, b, c from their
-// unsnapped positions, as triangle() takes them (p: the snapped ones).
+// §3.5.1: the attribute planes through the corners a, b, c (p: snapped).
 fragment::Attributes planes(const DrawState& ds, const Vertex* a, const Vertex* b, const Vertex* c,
                             const FixedPoint (&p)[3]) {
-  const Vertex* v[3] = {a, b, c};
-  double x[3], y[3];
-  for (int i = 0; i < 3; ++i) {
-    x[i] = v[i]->x;
-    y[i] = v[i]->y;
-  }
-  if ((x[1] - x[0]) * (y[2] - y[0]) == (x[2] - x[0]) * (y[1] - y[0])) {
-    for (int i = 0; i < 3; ++i) {
-      x[i] = static_cast<double>(p[i].x) / kSubpixelOne;
-      y[i] = static_cast<double>(p[i].y) / kSubpixelOne;
-    }
-  }
-  fragment::Attributes attributes = triangle_attributes(x, y, v, ds.color_sum);
+  const Vertex* const v[3] = {a, b, c};
+  fragment::Attributes attributes = polygon_attributes(v, p, ds.color_sum);
   attributes.z.a0 += polygon_offset(ds, GL_FILL, *a, *b, *c);  // §3.5.5
   return attributes;
 }

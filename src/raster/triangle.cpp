@@ -41,21 +41,7 @@ void triangle(const DrawState& ds, const Vertex& a, const Vertex& b, const Verte
   if (box.empty()) return;
 
   const std::array<EdgePlane, 3> edges = {edge(p[0], p[1]), edge(p[1], p[2]), edge(p[2], p[0])};
-  // Attributes come from the unsnapped positions, as llvmpipe's setup takes
-  // them (for slivers the snapped ones tilt the planes visibly); when those
-  // are collinear, the snapped ones still have area.
-  double x[3], y[3];
-  for (int i = 0; i < 3; ++i) {
-    x[i] = v[i]->x;
-    y[i] = v[i]->y;
-  }
-  if ((x[1] - x[0]) * (y[2] - y[0]) == (x[2] - x[0]) * (y[1] - y[0])) {
-    for (int i = 0; i < 3; ++i) {
-      x[i] = static_cast<double>(p[i].x) / kSubpixelOne;
-      y[i] = static_cast<double>(p[i].y) / kSubpixelOne;
-    }
-  }
-  fragment::Attributes attributes = triangle_attributes(x, y, v, ds.color_sum);
+  fragment::Attributes attributes = polygon_attributes(v, p, ds.color_sum);
   // §3.5.5: the offset moves the depth plane; fragments clamp it to [0, 1].
   attributes.z.a0 += polygon_offset(ds, GL_FILL, a, b, c);
   rasterize(ds, edges, box, attributes, ds.stipple);
