@@ -1,6 +1,7 @@
 #include "raster/coverage.h"
 
 #include <cmath>
+#include <utility>
 
 namespace utahgl::raster {
 
@@ -31,6 +32,14 @@ EdgePlane edge(FixedPoint p, FixedPoint q) {
   const bool inclusive = a > 0 || (a == 0 && b > 0);
   const int64_t c = b * (kHalfPixel - p.y) + a * (kHalfPixel - p.x);
   return {inclusive ? c : c - 1, a * kSubpixelOne, b * kSubpixelOne};
+}
+
+bool quad_edges(FixedPoint (&p)[4], std::array<EdgePlane, 4>& edges) {
+  const int64_t area = cross(p[0], p[1], p[2]) + cross(p[0], p[2], p[3]);
+  if (area == 0) return false;
+  if (area < 0) std::swap(p[1], p[3]);
+  edges = {edge(p[0], p[1]), edge(p[1], p[2]), edge(p[2], p[3]), edge(p[3], p[0])};
+  return true;
 }
 
 PixelRect pixel_bounds(const FixedPoint* points, int count, const PixelRect& clip) {

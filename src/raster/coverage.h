@@ -49,6 +49,10 @@ struct EdgePlane {
 // The edge from p to q of a counter-clockwise polygon.
 EdgePlane edge(FixedPoint p, FixedPoint q);
 
+// The edges of the convex quadrilateral p, which is made counter-clockwise
+// whichever way it winds; false when it has no area.
+bool quad_edges(FixedPoint (&p)[4], std::array<EdgePlane, 4>& edges);
+
 // Pixels whose centres the points' bounding box contains, clipped to clip.
 PixelRect pixel_bounds(const FixedPoint* points, int count, const PixelRect& clip);
 

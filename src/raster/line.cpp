@@ -241,11 +241,8 @@ void line(const DrawState& ds, const Vertex& a, const Vertex& b) {
   for (int i = 0; i < 4; ++i) {
     p[i] = {k.x[i] + kHalfPixel + ds.subpixel_shift_x, mirror - k.y[i] + ds.subpixel_shift_y};
   }
-  const int64_t area = cross(p[0], p[1], p[2]) + cross(p[0], p[2], p[3]);
-  if (area == 0) return;
-  if (area < 0) std::swap(p[1], p[3]);
-  const std::array<EdgePlane, 4> edges = {edge(p[0], p[1]), edge(p[1], p[2]), edge(p[2], p[3]),
-                                          edge(p[3], p[0])};
+  std::array<EdgePlane, 4> edges;
+  if (!quad_edges(p, edges)) return;
   const PixelRect box = pixel_bounds(p, 4, ds.bounds);
   const fragment::Attributes attributes = line_attributes(a, b, x_major, ds.color_sum);
   if (!ds.line_stipple.enabled) {

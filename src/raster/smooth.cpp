@@ -106,11 +106,8 @@ void rectangle(const DrawState& ds, const Segment& g, double s0, double s1,
       return;
     }
   }
-  const int64_t area = cross(p[0], p[1], p[2]) + cross(p[0], p[2], p[3]);
-  if (area == 0) return;
-  if (area < 0) std::swap(p[1], p[3]);
-  const std::array<EdgePlane, 4> edges = {edge(p[0], p[1]), edge(p[1], p[2]), edge(p[2], p[3]),
-                                          edge(p[3], p[0])};
+  std::array<EdgePlane, 4> edges;
+  if (!quad_edges(p, edges)) return;
   const PixelRect box = pixel_bounds(p, 4, ds.bounds);
   if (box.empty()) return;
   const double half_width = 0.5 * g.width;
