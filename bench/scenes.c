@@ -251,6 +251,34 @@ static void fill_frame(void) {
   glEnd();
 }
 
+/* The same quads at half alpha, blended back to front without a depth test:
+ * the general fragment path (blending reads the destination). */
+static int blend_open(void) {
+  if (!fill_open()) return 0;
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  return 1;
+}
+
+static void blend_frame(void) {
+  int i;
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBegin(GL_QUADS);
+  for (i = 0; i < kLayers; ++i) {
+    const float s = (float)i / kLayers;
+    glColor4f(1.0f - s, s, 0.5f, 0.5f);
+    glVertex2f(-1.0f, -1.0f);
+    glColor4f(s, 1.0f - s, 0.2f, 0.5f);
+    glVertex2f(1.0f, -1.0f);
+    glColor4f(0.5f, s, 1.0f - s, 0.5f);
+    glVertex2f(1.0f, 1.0f);
+    glColor4f(0.2f, 1.0f - s, s, 0.5f);
+    glVertex2f(-1.0f, 1.0f);
+  }
+  glEnd();
+}
+
 /* ---- The table ---------------------------------------------------------- */
 
 typedef struct scene {
@@ -268,6 +296,7 @@ static const scene g_scenes[] = {
     {"small_triangles", "100k flat-coloured triangles of 2-8 px, 1024x768", small_triangles_open,
      small_triangles_frame},
     {"depth_fill", "8 full-screen smooth quads, depth test, 1024x768", fill_open, fill_frame},
+    {"blend_fill", "8 full-screen smooth quads, alpha blended, 1024x768", blend_open, blend_frame},
 };
 
 int bench_scene_count(void) { return (int)(sizeof g_scenes / sizeof g_scenes[0]); }
