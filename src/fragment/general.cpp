@@ -113,9 +113,10 @@ Rgba unpack(U32x4 word) {
   return d;
 }
 
-// §4.1.7, table 4.1: the factor for component k.
-F32x4 blend_factor(GLenum factor, int k, const Rgba& s, const Rgba& d,
-                   const std::array<float, 4>& constant) {
+// §4.1.7, table 4.1: the factor for component k (inlined: the factors are
+// constant across the span loop, so the switch costs a predicted branch).
+[[gnu::always_inline]] inline F32x4 blend_factor(GLenum factor, int k, const Rgba& s, const Rgba& d,
+                                                 const std::array<float, 4>& constant) {
   switch (factor) {
     case GL_ZERO: return F32x4{};
     case GL_SRC_COLOR: return s[k];
@@ -140,7 +141,8 @@ F32x4 blend_factor(GLenum factor, int k, const Rgba& s, const Rgba& d,
 }
 
 // §4.1.7: the blend equation of one component, clamped (§4.1.7's final clamp).
-F32x4 blend_equation(GLenum equation, F32x4 s, F32x4 d, F32x4 sf, F32x4 df) {
+[[gnu::always_inline]] inline F32x4 blend_equation(GLenum equation, F32x4 s, F32x4 d, F32x4 sf,
+                                                   F32x4 df) {
   switch (equation) {
     case GL_FUNC_SUBTRACT: return clamp01(s * sf - d * df);
     case GL_FUNC_REVERSE_SUBTRACT: return clamp01(d * df - s * sf);
