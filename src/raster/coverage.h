@@ -120,6 +120,36 @@ struct AllPixels {
   uint64_t operator()(int /*bx*/, int /*by*/) const { return ~0ull; }
 };
 
+// Antialiasing (§3.3, §3.4.2, §3.5.3): shades the pixels (x, y) of box for
+// which cover(x, y, &c) holds, each with its coverage c in [0, 1], block by
+// block through the general path (§3.11 multiplies it into alpha);
+// filter(bx, by) masks each block's pixels, 0 skipping the block.
+template <typename Cover, typename Filter = AllPixels>
+void shade_covered(const DrawState& ds, const PixelRect& box, fragment::Attributes attributes,
+                   const Cover& cover, const Filter& filter = {}) {
+  constexpr int kBlock = detail::kBlock;
+  alignas(16) std::array<float, fragment::kBlockPixels> values;
+  attributes.pixels.coverage = values.data();
+  const int ox = box.x0 & ~(kBlock - 1), oy = box.y0 & ~(kBlock - 1);
+  for (int by = oy; by < box.y1; by += kBlock) {
+    for (int bx = ox; bx < box.x1; bx += kBlock) {
+      const uint64_t allowed = filter(bx, by);
+      if (allowed == 0) continue;
+      values.fill(0.0f);
+      uint64_t mask = 0;
+      const int x_hi = std::min(box.x1 - bx, kBlock), y_hi = std::min(box.y1 - by, kBlock);
+      for (int j = std::max(box.y0 - by, 0); j < y_hi; ++j) {
+        for (int i = std::max(box.x0 - bx, 0); i < x_hi; ++i) {
+          const int k = kBlock * j + i;
+          if (cover(bx + i, by + j, &values[k])) mask |= uint64_t{1} << k;
+        }
+      }
+      mask &= allowed;
+      if (mask != 0) ds.shade_general(ds.target, attributes, bx, by, mask);
+    }
+  }
+}
+
 // Shades every pixel of box inside all edges (and, given a stipple, whose
 // stipple bit is set), in aligned 8x8 blocks: blocks wholly outside an edge
 // are skipped, and only the edges a block straddles are tested per pixel;

@@ -13,37 +13,6 @@ namespace {
 
 constexpr int kBlock = fragment::kBlockSize;
 
-// Keeps every block: points have no edges to skip blocks by.
-struct AnyBlock {
-  bool operator()(int /*bx*/, int /*by*/) const { return true; }
-};
-
-// Shades the pixels (x, y) of box for which cover(x, y, &c) holds, block by
-// block, each with its coverage c in [0, 1], through the general path; blocks
-// for which may_cover(bx, by) is false are skipped.
-template <typename Cover, typename MayCover = AnyBlock>
-void shade_covered(const DrawState& ds, const PixelRect& box, fragment::Attributes attributes,
-                   const Cover& cover, const MayCover& may_cover = {}) {
-  alignas(16) std::array<float, fragment::kBlockPixels> values;
-  attributes.pixels.coverage = values.data();
-  const int ox = box.x0 & ~(kBlock - 1), oy = box.y0 & ~(kBlock - 1);
-  for (int by = oy; by < box.y1; by += kBlock) {
-    for (int bx = ox; bx < box.x1; bx += kBlock) {
-      if (!may_cover(bx, by)) continue;
-      uint64_t mask = 0;
-      for (int j = 0; j < kBlock; ++j) {
-        for (int i = 0; i < kBlock; ++i) {
-          const int x = bx + i, y = by + j, k = kBlock * j + i;
-          values[k] = 0.0f;
-          const bool inside = x >= box.x0 && x < box.x1 && y >= box.y0 && y < box.y1;
-          if (inside && cover(x, y, &values[k])) mask |= uint64_t{1} << k;
-        }
-      }
-      if (mask != 0) ds.shade_general(ds.target, attributes, bx, by, mask);
-    }
-  }
-}
-
 // ∫ sqrt(r² - u²) du from -r to u (u clamped to [-r, r]), up to a constant.
 double half_disc_integral(double u, double r) {
   const double c = std::clamp(u, -r, r);
@@ -126,9 +95,9 @@ void rectangle(const DrawState& ds, const Segment& g, double s0, double s1,
       const int64_t best =
           e.c + e.dcdx * bx + e.dcdy * by +
           (kBlock - 1) * (std::max<int64_t>(e.dcdx, 0) + std::max<int64_t>(e.dcdy, 0));
-      if (best < 0) return false;
+      if (best < 0) return uint64_t{0};
     }
-    return true;
+    return ~uint64_t{0};
   };
   shade_covered(ds, box, attributes, cover, may_cover);
 }

@@ -13,7 +13,6 @@
 namespace utahgl::raster {
 namespace {
 
-constexpr int kBlock = fragment::kBlockSize;
 // A polygon's vertices after clipping: a triangle cut by the 6 frustum and
 // 6 client planes has at most 3 + 12 (geometry/clip.h).
 constexpr int kMaxVertices = 32;
@@ -179,29 +178,6 @@ fragment::Attributes planes(const DrawState& ds, const Vertex* a, const Vertex* 
   return attributes;
 }
 
-void shade(const DrawState& ds, const Polygon& poly, const PixelRect& box,
-           fragment::Attributes& attributes) {
-  std::array<float, fragment::kBlockPixels> coverage;
-  attributes.pixels.coverage = coverage.data();
-  const int ox = box.x0 & ~(kBlock - 1), oy = box.y0 & ~(kBlock - 1);
-  for (int by = oy; by < box.y1; by += kBlock) {
-    for (int bx = ox; bx < box.x1; bx += kBlock) {
-      uint64_t mask = 0;
-      coverage.fill(0.0f);
-      const int x_hi = std::min(box.x1 - bx, kBlock), y_hi = std::min(box.y1 - by, kBlock);
-      for (int j = std::max(box.y0 - by, 0); j < y_hi; ++j) {
-        for (int i = std::max(box.x0 - bx, 0); i < x_hi; ++i) {
-          const float c = pixel_coverage(poly, bx + i, by + j);
-          coverage[kBlock * j + i] = c;
-          mask |= static_cast<uint64_t>(c > 0.0f) << (kBlock * j + i);
-        }
-      }
-      if (ds.stipple) mask &= detail::stipple_mask(ds.stipple, bx, by);  // §3.5.2
-      if (mask != 0) ds.shade_general(ds.target, attributes, bx, by, mask);
-    }
-  }
-}
-
 }  // namespace
 
 void smooth_polygon(const DrawState& ds, const Vertex* v, int n, uint32_t boundary_edges,
@@ -245,8 +221,14 @@ void smooth_polygon(const DrawState& ds, const Vertex* v, int n, uint32_t bounda
   const bool turn = cross(p[0], p[best_k - 1], p[best_k]) > 0;
   const int i1 = turn ? best_k - 1 : best_k, i2 = turn ? best_k : best_k - 1;
   const FixedPoint corners[3] = {p[0], p[i1], p[i2]};
-  fragment::Attributes attributes = planes(ds, &v[0], &v[i1], &v[i2], corners);
-  shade(ds, poly, box, attributes);
+  auto cover = [&poly](int x, int y, float* c) {
+    *c = pixel_coverage(poly, x, y);
+    return *c > 0.0f;
+  };
+  auto stipple = [&ds](int bx, int by) {  // §3.5.2
+    return ds.stipple ? detail::stipple_mask(ds.stipple, bx, by) : ~uint64_t{0};
+  };
+  shade_covered(ds, box, planes(ds, &v[0], &v[i1], &v[i2], corners), cover, stipple);
 }
 
 }  // namespace utahgl::raster
