@@ -15,23 +15,9 @@ constexpr int kSize = 16;
 
 using Rgb = std::array<int, 3>;
 
-// A double-buffered window with a 24-bit depth buffer, current.
-struct DoubleWindow {
-  Display* dpy = display();
-  GLXFBConfig config = choose_config(dpy, true, 24, GLX_WINDOW_BIT);
-  GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, nullptr, True);
-  ::Window win = make_window(dpy, config, 0, 0, kSize, kSize);
-  DoubleWindow() {
-    EXPECT_TRUE(glXMakeCurrent(dpy, win, ctx));
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, kSize, 0, kSize, -1, 1);
-  }
-  ~DoubleWindow() {
-    glXMakeCurrent(dpy, None, nullptr);
-    if (ctx) glXDestroyContext(dpy, ctx);
-    XDestroyWindow(dpy, win);
-  }
+// A 24-bit depth buffer with it.
+struct DoubleWindow : CurrentWindow {
+  DoubleWindow() : CurrentWindow(kSize, kSize, 24) {}
 };
 
 void clear_to(GLenum buffer, float r, float g, float b) {

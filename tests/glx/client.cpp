@@ -218,6 +218,24 @@ GLXFBConfig choose_config(Display* dpy, bool double_buffer, int depth_bits, int 
   return chosen;
 }
 
+CurrentWindow::CurrentWindow(int width, int height, int depth_bits)
+    : dpy(display()),
+      config(choose_config(dpy, true, depth_bits, GLX_WINDOW_BIT)),
+      ctx(glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, nullptr, True)),
+      win(make_window(dpy, config, 0, 0, width, height)) {
+  EXPECT_TRUE(glXMakeCurrent(dpy, win, ctx));
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, 0, height, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+}
+
+CurrentWindow::~CurrentWindow() {
+  glXMakeCurrent(dpy, None, nullptr);
+  if (ctx) glXDestroyContext(dpy, ctx);
+  XDestroyWindow(dpy, win);
+}
+
 ::Window make_window(Display* dpy, GLXFBConfig config, int x, int y, int width, int height) {
   XVisualInfo* vi = glXGetVisualFromFBConfig(dpy, config);
   if (!vi) return None;

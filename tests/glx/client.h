@@ -82,6 +82,19 @@ GLXFBConfig choose_config(Display* dpy, bool double_buffer, int depth_bits, int 
                           int stencil_bits = 0, int accum_bits = 0);
 ::Window make_window(Display* dpy, GLXFBConfig config, int x, int y, int width, int height);
 void wait_mapped(Display* dpy, ::Window w);
+
+// A double-buffered window of width × height with depth_bits of depth, its
+// context current and the projection glOrtho(0, width, 0, height, -1, 1).
+struct CurrentWindow {
+  CurrentWindow(int width, int height, int depth_bits);
+  ~CurrentWindow();
+  CurrentWindow(const CurrentWindow&) = delete;
+  CurrentWindow& operator=(const CurrentWindow&) = delete;
+  Display* dpy;
+  GLXFBConfig config;
+  GLXContext ctx;
+  ::Window win;
+};
 void run_frame(const Frame& f);  // glClearColor, draw(), no flush
 
 }  // namespace glxtest

@@ -14,22 +14,9 @@ namespace {
 constexpr int kW = 320, kH = 64;
 constexpr GLuint kBase = 1000;
 
-struct TextWindow {
-  Display* dpy = display();
-  GLXFBConfig config = choose_config(dpy, true, 0, GLX_WINDOW_BIT);
-  GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, nullptr, True);
-  ::Window win = make_window(dpy, config, 0, 0, kW, kH);
-  TextWindow() {
-    EXPECT_TRUE(glXMakeCurrent(dpy, win, ctx));
-    glMatrixMode(GL_PROJECTION);
-    glOrtho(0, kW, 0, kH, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-  }
-  ~TextWindow() {
-    glXMakeCurrent(dpy, None, nullptr);
-    glXDestroyContext(dpy, ctx);
-    XDestroyWindow(dpy, win);
-  }
+// No depth buffer: text only.
+struct TextWindow : CurrentWindow {
+  TextWindow() : CurrentWindow(kW, kH, 0) {}
 };
 
 // The string by the X server: white on black, from the origin pixel that is
