@@ -2,7 +2,7 @@
 file(GLOB_RECURSE UTAHGL_SOURCES CONFIGURE_DEPENDS
      api/*.cpp state/*.cpp geometry/*.cpp raster/*.cpp fragment/*.cpp
      framebuffer/*.cpp platform/*.cpp)
-list(FILTER UTAHGL_SOURCES EXCLUDE REGEX "/platform/glx/")
+list(FILTER UTAHGL_SOURCES EXCLUDE REGEX "/platform/(glx|x11|egl)/")  # the X faces, below
 
 # The objects are shared by the library and by the unit tests, which reach
 # internal functions the export map hides.
@@ -41,7 +41,8 @@ add_custom_command(TARGET utahgl POST_BUILD
 # OSMesa one), so unmodified X11 programs render on utahgl with
 # LD_LIBRARY_PATH=<build>/dropin. Only this library talks to X.
 find_package(X11 REQUIRED)  # libx11-dev, libxext-dev (MIT-SHM), x11proto-dev (GLX codes)
-file(GLOB UTAHGL_GLX_SOURCES CONFIGURE_DEPENDS platform/glx/*.cpp)
+# platform/x11: the presentation path and configurations GLX and EGL share.
+file(GLOB UTAHGL_GLX_SOURCES CONFIGURE_DEPENDS platform/glx/*.cpp platform/x11/*.cpp)
 add_library(utahgl_glx_objects OBJECT ${UTAHGL_GLX_SOURCES})  # also in the unit tests
 set_target_properties(utahgl_glx_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

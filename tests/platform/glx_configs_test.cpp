@@ -95,30 +95,30 @@ TEST(GlxConfigs, UndefinedAttributeChoosesNothing) {
 TEST(GlxConfigs, AttributesOfTable31) {
   int v = -1;
   const FBConfig& c = kAll[2];
-  ASSERT_TRUE(c.attribute(GLX_DOUBLEBUFFER, v));
+  ASSERT_TRUE(utahgl::glx::attribute(c, GLX_DOUBLEBUFFER, v));
   EXPECT_EQ(v, False);
-  ASSERT_TRUE(c.attribute(GLX_DEPTH_SIZE, v));
+  ASSERT_TRUE(utahgl::glx::attribute(c, GLX_DEPTH_SIZE, v));
   EXPECT_EQ(v, 24);
-  ASSERT_TRUE(c.attribute(GLX_BUFFER_SIZE, v));
+  ASSERT_TRUE(utahgl::glx::attribute(c, GLX_BUFFER_SIZE, v));
   EXPECT_EQ(v, 32);
-  ASSERT_TRUE(c.attribute(GLX_VISUAL_ID, v));
+  ASSERT_TRUE(utahgl::glx::attribute(c, GLX_VISUAL_ID, v));
   EXPECT_EQ(v, 0x24);
-  ASSERT_TRUE(c.attribute(GLX_RENDER_TYPE, v));
+  ASSERT_TRUE(utahgl::glx::attribute(c, GLX_RENDER_TYPE, v));
   EXPECT_EQ(v, GLX_RGBA_BIT);
-  ASSERT_TRUE(c.attribute(GLX_X_VISUAL_TYPE, v));
+  ASSERT_TRUE(utahgl::glx::attribute(c, GLX_X_VISUAL_TYPE, v));
   EXPECT_EQ(v, GLX_TRUE_COLOR);
-  ASSERT_TRUE(c.attribute(GLX_ACCUM_RED_SIZE, v));
+  ASSERT_TRUE(utahgl::glx::attribute(c, GLX_ACCUM_RED_SIZE, v));
   EXPECT_EQ(v, 0);
-  ASSERT_TRUE(c.attribute(GLX_CONFIG_CAVEAT, v));
+  ASSERT_TRUE(utahgl::glx::attribute(c, GLX_CONFIG_CAVEAT, v));
   EXPECT_EQ(v, GLX_NONE);
-  EXPECT_FALSE(c.attribute(0x7fff, v));
+  EXPECT_FALSE(utahgl::glx::attribute(c, 0x7fff, v));
   const FBConfig& a = kAll[8];
   for (int attribute :
        {GLX_ACCUM_RED_SIZE, GLX_ACCUM_GREEN_SIZE, GLX_ACCUM_BLUE_SIZE, GLX_ACCUM_ALPHA_SIZE}) {
-    ASSERT_TRUE(a.attribute(attribute, v));
+    ASSERT_TRUE(utahgl::glx::attribute(a, attribute, v));
     EXPECT_EQ(v, 16);
   }
-  ASSERT_TRUE(a.attribute(GLX_CONFIG_CAVEAT, v));
+  ASSERT_TRUE(utahgl::glx::attribute(a, GLX_CONFIG_CAVEAT, v));
   EXPECT_EQ(v, GLX_SLOW_CONFIG);
 }
 
@@ -181,13 +181,13 @@ std::vector<int> chosen_alpha_ids(const std::vector<int>& attribs) {
 
 TEST(GlxConfigs, ConfigsWithoutAlphaHaveNoAlphaBits) {
   int v = -1;
-  ASSERT_TRUE(kAlpha[1].attribute(GLX_ALPHA_SIZE, v));
+  ASSERT_TRUE(utahgl::glx::attribute(kAlpha[1], GLX_ALPHA_SIZE, v));
   EXPECT_EQ(v, 0);
-  ASSERT_TRUE(kAlpha[1].attribute(GLX_BUFFER_SIZE, v));
+  ASSERT_TRUE(utahgl::glx::attribute(kAlpha[1], GLX_BUFFER_SIZE, v));
   EXPECT_EQ(v, 24);  // R + G + B
-  ASSERT_TRUE(kAlpha[1].attribute(GLX_RED_SIZE, v));
+  ASSERT_TRUE(utahgl::glx::attribute(kAlpha[1], GLX_RED_SIZE, v));
   EXPECT_EQ(v, 8);
-  ASSERT_TRUE(kAlpha[0].attribute(GLX_ALPHA_SIZE, v));
+  ASSERT_TRUE(utahgl::glx::attribute(kAlpha[0], GLX_ALPHA_SIZE, v));
   EXPECT_EQ(v, 8);
   EXPECT_EQ(kAlpha[0].buffer_format(), utahgl::ColorFormat::kBGRA8);
   EXPECT_EQ(kAlpha[1].buffer_format(), utahgl::ColorFormat::kBGRX8);

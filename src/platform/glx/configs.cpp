@@ -1,7 +1,6 @@
 #include "platform/glx/configs.h"
 
 #include <GL/glx.h>
-#include <X11/Xutil.h>
 
 #include <algorithm>
 #include <map>
@@ -12,59 +11,17 @@ namespace utahgl::glx {
 namespace {
 
 constexpr int kDontCare = static_cast<int>(GLX_DONT_CARE);
-constexpr int kChannelBits = 8;
-
-constexpr int kAccumBits = 16;  // framebuffer/AccumBuffer's signed 16 bits per channel
-
-// The kinds of buffers each visual carries: double or single, and depth 24
-// with stencil 8, depth 24 alone, or neither; then each of those again with
-// an accumulation buffer. Those come last and, as Mesa's llvmpipe lists
-// them, with GLX_SLOW_CONFIG: table 3.4 sorts them after the others.
-struct Kind {
-  bool double_buffer;
-  int depth_size;
-  int stencil_size;
-  int accum_size;
-};
-constexpr Kind kKinds[] = {
-    {true, 24, 8, 0},          {true, 0, 0, 0},           {false, 24, 8, 0},
-    {false, 0, 0, 0},          {true, 24, 0, 0},          {false, 24, 0, 0},
-    {true, 24, 8, kAccumBits}, {true, 0, 0, kAccumBits},  {false, 24, 8, kAccumBits},
-    {false, 0, 0, kAccumBits}, {true, 24, 0, kAccumBits}, {false, 24, 0, kAccumBits}};
-
-int pixmap_bits_per_pixel(Display* dpy, int depth) {
-  int n = 0, bpp = 0;
-  XPixmapFormatValues* formats = XListPixmapFormats(dpy, &n);
-  for (int i = 0; i < n; ++i)
-    if (formats[i].depth == depth) bpp = formats[i].bits_per_pixel;
-  if (formats) XFree(formats);
-  return bpp;
-}
+using x11::kChannelBits;
 
 }  // namespace
 
-bool visual_format(Display* dpy, const Visual* v, int depth, ColorFormat& out) {
-  if (depth != 24 || v->c_class != TrueColor || pixmap_bits_per_pixel(dpy, depth) != 32)
-    return false;
-  const bool lsb = ImageByteOrder(dpy) == LSBFirst;
-  if (v->red_mask == 0xff0000 && v->green_mask == 0xff00 && v->blue_mask == 0xff) {
-    out = lsb ? ColorFormat::kBGRA8 : ColorFormat::kARGB8;
-    return true;
-  }
-  if (v->red_mask == 0xff && v->green_mask == 0xff00 && v->blue_mask == 0xff0000 && lsb) {
-    out = ColorFormat::kRGBA8;
-    return true;
-  }
-  return false;
-}
-
-bool FBConfig::attribute(int attribute, int& value) const {
+bool attribute(const FBConfig& c, int attribute, int& value) {
   switch (attribute) {
     case GLX_USE_GL:
     case GLX_RGBA:
     case GLX_X_RENDERABLE: value = True; return true;
-    case GLX_FBCONFIG_ID: value = id; return true;
-    case GLX_BUFFER_SIZE: value = 3 * kChannelBits + alpha_size; return true;
+    case GLX_FBCONFIG_ID: value = c.id; return true;
+    case GLX_BUFFER_SIZE: value = 3 * kChannelBits + c.alpha_size; return true;
     case GLX_LEVEL:
     case GLX_STEREO:
     case GLX_AUX_BUFFERS:
@@ -75,75 +32,28 @@ bool FBConfig::attribute(int attribute, int& value) const {
     case GLX_TRANSPARENT_GREEN_VALUE:
     case GLX_TRANSPARENT_BLUE_VALUE:
     case GLX_TRANSPARENT_ALPHA_VALUE: value = 0; return true;
-    case GLX_DOUBLEBUFFER: value = double_buffer ? True : False; return true;
+    case GLX_DOUBLEBUFFER: value = c.double_buffer ? True : False; return true;
     case GLX_RED_SIZE:
     case GLX_GREEN_SIZE:
     case GLX_BLUE_SIZE: value = kChannelBits; return true;
-    case GLX_ALPHA_SIZE: value = alpha_size; return true;
-    case GLX_DEPTH_SIZE: value = depth_size; return true;
-    case GLX_STENCIL_SIZE: value = stencil_size; return true;
+    case GLX_ALPHA_SIZE: value = c.alpha_size; return true;
+    case GLX_DEPTH_SIZE: value = c.depth_size; return true;
+    case GLX_STENCIL_SIZE: value = c.stencil_size; return true;
     case GLX_ACCUM_RED_SIZE:
     case GLX_ACCUM_GREEN_SIZE:
     case GLX_ACCUM_BLUE_SIZE:
-    case GLX_ACCUM_ALPHA_SIZE: value = accum_size; return true;
+    case GLX_ACCUM_ALPHA_SIZE: value = c.accum_size; return true;
     case GLX_RENDER_TYPE: value = GLX_RGBA_BIT; return true;
     case GLX_DRAWABLE_TYPE: value = GLX_WINDOW_BIT | GLX_PIXMAP_BIT | GLX_PBUFFER_BIT; return true;
-    case GLX_VISUAL_ID: value = static_cast<int>(visual_id); return true;
+    case GLX_VISUAL_ID: value = static_cast<int>(c.visual_id); return true;
     case GLX_X_VISUAL_TYPE: value = GLX_TRUE_COLOR; return true;
-    case GLX_CONFIG_CAVEAT: value = accum_size > 0 ? GLX_SLOW_CONFIG : GLX_NONE; return true;
+    case GLX_CONFIG_CAVEAT: value = c.accum_size > 0 ? GLX_SLOW_CONFIG : GLX_NONE; return true;
     case GLX_TRANSPARENT_TYPE: value = GLX_NONE; return true;
     case GLX_MAX_PBUFFER_WIDTH:
     case GLX_MAX_PBUFFER_HEIGHT: value = kMaxFramebufferDim; return true;
     case GLX_MAX_PBUFFER_PIXELS: value = kMaxFramebufferDim * kMaxFramebufferDim; return true;
     default: return false;
   }
-}
-
-ColorFormat FBConfig::buffer_format() const {
-  return alpha_size == 0 && format == ColorFormat::kBGRA8 ? ColorFormat::kBGRX8 : format;
-}
-
-// Each kind first gets a visual of its own, so that a visual names one
-// configuration where the server has visuals enough; then every other pair.
-// The kinds without alpha follow, on every visual laid out as BGRA (the one
-// layout with a colour format without alpha: ColorFormat::kBGRX8), so that
-// the first configuration of a visual is its richest.
-std::vector<FBConfig> make_configs(Display* dpy, int screen, int first_id) {
-  XVisualInfo templ{};
-  templ.screen = screen;
-  int n = 0;
-  XVisualInfo* infos = XGetVisualInfo(dpy, VisualScreenMask, &templ, &n);
-  std::vector<std::pair<XVisualInfo, ColorFormat>> visuals;
-  for (int i = 0; i < n; ++i) {
-    ColorFormat f;
-    if (visual_format(dpy, infos[i].visual, infos[i].depth, f)) visuals.push_back({infos[i], f});
-  }
-  if (infos) XFree(infos);
-  std::vector<FBConfig> out;
-  if (visuals.empty()) return out;
-  auto add = [&](size_t v, const Kind& k, int alpha_size = kChannelBits) {
-    FBConfig c;
-    c.id = first_id + static_cast<int>(out.size());
-    c.screen = screen;
-    c.visual = visuals[v].first.visual;
-    c.visual_id = visuals[v].first.visualid;
-    c.format = visuals[v].second;
-    c.double_buffer = k.double_buffer;
-    c.depth_size = k.depth_size;
-    c.stencil_size = k.stencil_size;
-    c.accum_size = k.accum_size;
-    c.alpha_size = alpha_size;
-    out.push_back(c);
-  };
-  const size_t kinds = std::size(kKinds);
-  for (size_t k = 0; k < kinds; ++k) add(k % visuals.size(), kKinds[k]);
-  for (size_t v = 0; v < visuals.size(); ++v)
-    for (size_t k = 0; k < kinds; ++k)
-      if (k % visuals.size() != v) add(v, kKinds[k]);
-  for (size_t v = 0; v < visuals.size(); ++v)
-    if (visuals[v].second == ColorFormat::kBGRA8)
-      for (const Kind& k : kKinds) add(v, k, 0);
-  return out;
 }
 
 namespace {
@@ -211,7 +121,7 @@ bool matches(const FBConfig& config, const Request& r) {
     const int want = r.at(c.attribute);
     int have = 0;
     if (want == kDontCare || c.match == Match::kIgnore) continue;
-    config.attribute(c.attribute, have);
+    attribute(config, c.attribute, have);
     if (c.match == Match::kMinimum && have < want) return false;
     if (c.match == Match::kExact && have != want) return false;
     if (c.match == Match::kMask && (have & want) != want) return false;
@@ -224,7 +134,7 @@ int requested_sum(const FBConfig& config, const Request& r, std::initializer_lis
   for (int a : attributes) {
     const int want = r.at(a);
     int have = 0;
-    if (want != kDontCare && want > 0 && config.attribute(a, have)) sum += have;
+    if (want != kDontCare && want > 0 && attribute(config, a, have)) sum += have;
   }
   return sum;
 }
@@ -238,13 +148,13 @@ int requested_sum(const FBConfig& config, const Request& r, std::initializer_lis
 // equal in every configuration offered.
 auto sort_key(const FBConfig& c, const Request& r) {
   int caveat = GLX_NONE;
-  c.attribute(GLX_CONFIG_CAVEAT, caveat);
+  attribute(c, GLX_CONFIG_CAVEAT, caveat);
   const int color =
       requested_sum(c, r, {GLX_RED_SIZE, GLX_GREEN_SIZE, GLX_BLUE_SIZE, GLX_ALPHA_SIZE});
   const int accum = requested_sum(
       c, r, {GLX_ACCUM_RED_SIZE, GLX_ACCUM_GREEN_SIZE, GLX_ACCUM_BLUE_SIZE, GLX_ACCUM_ALPHA_SIZE});
   int buffer_size = 0;
-  c.attribute(GLX_BUFFER_SIZE, buffer_size);
+  attribute(c, GLX_BUFFER_SIZE, buffer_size);
   return std::tuple(caveat != GLX_NONE, -color, buffer_size, c.double_buffer, -c.depth_size,
                     c.stencil_size, -accum, c.id);
 }
@@ -306,7 +216,7 @@ bool parse_visual_request(const int* attribs, Request& r, bool& rgba) {
 bool satisfies(const FBConfig& c, const Request& r) {
   for (const auto& [attribute, want] : r) {
     int have = 0;
-    c.attribute(attribute, have);
+    glx::attribute(c, attribute, have);
     const bool exact = attribute == GLX_DOUBLEBUFFER || attribute == GLX_STEREO ||
                        attribute == GLX_LEVEL || attribute == GLX_X_VISUAL_TYPE ||
                        attribute == GLX_CONFIG_CAVEAT || attribute == GLX_TRANSPARENT_TYPE;

@@ -6,10 +6,19 @@
 
 #include <memory>
 
-#include "platform/glx/drawable.h"
+#include "platform/glx/configs.h"
+#include "platform/x11/surface.h"
 #include "state/context.h"
 
 namespace utahgl::glx {
+
+// A GLX drawable is the presentation path's surface (platform/x11/surface.h).
+using GlxDrawable = x11::Surface;
+
+// The drawables GLX knows, by display and XID.
+std::shared_ptr<GlxDrawable> find_drawable(Display* dpy, XID xid);
+void add_drawable(const std::shared_ptr<GlxDrawable>& d);
+void remove_drawable(Display* dpy, XID xid);
 
 struct GlxContext {
   utahgl::Context gl;

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <mutex>
 #include <new>
-#include <thread>
 
 #include "api/entry.h"
 #include "platform/glx/context.h"
@@ -49,10 +48,7 @@ void release_current() {
   Current& cur = current();
   GlxContext* c = cur.context;
   if (!c) return;
-  if (c->gl.flush_front) c->gl.flush_front();
-  c->gl.flush_front = nullptr;
-  c->gl.follow_window = nullptr;
-  c->gl.draw_framebuffer = c->gl.read_framebuffer = nullptr;
+  x11::detach(c->gl);
   c->draw.reset();
   c->read.reset();
   c->current = false;
@@ -61,35 +57,12 @@ void release_current() {
   if (c->destroy_pending) destroy(c);
 }
 
-// The buffers follow the window: contexts see the new size (and redo what
-// depends on it) from the next command on.
-bool follow(GlxContext& c, GlxDrawable& d) {
-  const int w = d.fb.width, h = d.fb.height;
-  if (!d.follow_size()) return false;
-  if (d.fb.width != w || d.fb.height != h) c.gl.dirty = kDirtyAll;
-  return true;
-}
-
 void bind(GlxContext& c, Display* dpy, GLXDrawable draw, GLXDrawable read,
           std::shared_ptr<GlxDrawable> d, std::shared_ptr<GlxDrawable> r) {
   c.draw = std::move(d);
   c.read = std::move(r);
   c.current = true;
-  c.gl.draw_framebuffer = &c.draw->fb;
-  c.gl.read_framebuffer = &c.read->fb;
-  c.gl.flush_front = [&c] {
-    if (c.draw && c.draw->shows_on_flush(c.gl.color_buffer.draw_buffer)) c.draw->present();
-  };
-  c.gl.follow_window = [&c] {
-    if (c.draw) follow(c, *c.draw);
-  };
-  c.gl.dirty = kDirtyAll;
-  // §2.11.1: the viewport starts as the whole window when first made current.
-  if (!c.gl.viewport_initialized) {
-    c.gl.transform.viewport = {0, 0, c.draw->fb.width, c.draw->fb.height};
-    c.gl.scissor.scissor_box = c.gl.transform.viewport;  // §4.1.2: likewise
-    c.gl.viewport_initialized = true;
-  }
+  x11::attach(c.gl, c.draw.get(), c.read.get());
   current() = Current{&c, dpy, draw, read};
   set_current_context(&c.gl);
 }
@@ -97,7 +70,7 @@ void bind(GlxContext& c, Display* dpy, GLXDrawable draw, GLXDrawable read,
 std::shared_ptr<GlxDrawable> ready(Display* dpy, GLXDrawable xid, GlxContext& c, int minor) {
   std::shared_ptr<GlxDrawable> d = drawable_for(dpy, xid, *c.config);
   if (!d) return nullptr;
-  if (!follow(c, *d)) {
+  if (!x11::follow(c.gl, *d)) {
     if (d->gone)
       glx_error(dpy, GLXBadDrawable, xid, minor);
     else
@@ -153,16 +126,6 @@ bool valid_context_attribs(Display* dpy, const int* attribs) {
   if (!offered || (flags & GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB))
     return x_error(dpy, BadMatch, 0, X_GLXCreateContextAttribsARB), false;
   return true;
-}
-
-// glXSwapBuffers' implicit glFlush, and the swap interval's pacing.
-void pace(GlxDrawable& d) {
-  using clock = std::chrono::steady_clock;
-  if (d.swap_interval > 0) {
-    const auto period = std::chrono::microseconds(1000000 * d.swap_interval / 60);
-    std::this_thread::sleep_until(d.last_swap + period);
-  }
-  d.last_swap = clock::now();
 }
 
 std::shared_ptr<GlxDrawable> current_window() {
@@ -278,9 +241,9 @@ UTAHGL_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
     cur.context->gl.flush_front();
   d->swap();
   if (d->kind != GlxDrawable::Kind::kWindow || !d->config->double_buffer) return;
-  pace(*d);
+  d->pace();
   if (!d->present()) return glx_error(dpy, GLXBadDrawable, drawable, X_GLXSwapBuffers);
-  if (cur.context && cur.context->draw == d) follow(*cur.context, *d);
+  if (cur.context && cur.context->draw == d) x11::follow(cur.context->gl, *d);
 }
 
 // §3.3.7: the attribute groups of `mask`, as glPushAttrib names them, into a

@@ -1,66 +1,22 @@
-// What utahgl's GLX keeps per X connection: the server's GLX codes for the
-// errors it reports, whether MIT-SHM works, and the configurations of each
-// screen. Errors of utahgl's own requests (a window destroyed under it) are
-// kept from the client's error handler.
+// GLX's errors, reported to the client's X error handler as the server would
+// (GLX 1.4 §3.3.1 and the GLX protocol's error codes), and the X connection's
+// record (platform/x11/display.h) under GLX's namespace.
 #pragma once
 
 #include <X11/Xlib.h>
-#include <X11/Xutil.h>
 
-#include <mutex>
-#include <vector>
-
-#include "platform/glx/configs.h"
+#include "platform/x11/display.h"
 
 namespace utahgl::glx {
 
-struct DisplayInfo {
-  Display* dpy = nullptr;
-  int glx_opcode = 0;  // the server's GLX request code, 0 when it has none
-  int event_base = 0;
-  int error_base = 0;
-  bool shm = false;  // MIT-SHM, until an attach fails
-  std::mutex quiet_mutex;
-  int quiet_depth = 0;  // requests in flight whose errors are swallowed
-  unsigned long quiet_start = 0;
-  bool quiet_error = false;
-  std::vector<std::vector<FBConfig>> screens;  // every screen's configurations
+using x11::begin_quiet;
+using x11::display_info;
+using x11::DisplayInfo;
+using x11::end_quiet;
+using x11::quietly;
 
-  const std::vector<FBConfig>* configs(int screen) const;
-  // The configuration `c` points to when it is one of this display's.
-  const FBConfig* find(const void* c) const;
-
-  // glXChooseVisual's last choice for each visual, so that glXGetConfig and
-  // glXCreateContext see the buffers asked for where visuals are shared.
-  void choose(const FBConfig& c);
-  const FBConfig* for_visual(const XVisualInfo& vis);
-
- private:
-  std::mutex chosen_mutex_;
-  std::vector<const FBConfig*> chosen_;
-};
-
-// The display's record, made on first use; nullptr for a null display. When
-// the display closes, the record stays (contexts may point at its
-// configurations) but no longer answers for it.
-DisplayInfo* display_info(Display* dpy);
-
-// Reports an error to the client's X error handler as the server would:
 // `glx_code` is GLX's error number (GLXBadContext...), `core` a core X one.
 void glx_error(Display* dpy, int glx_code, XID resource, int minor_opcode);
 void x_error(Display* dpy, int core, XID resource, int minor_opcode);
-
-// The two halves of quietly.
-void begin_quiet(Display* dpy);
-bool end_quiet(Display* dpy);
-
-// Runs `requests`, which must end in a round trip, with the X errors they
-// cause swallowed; true when none arrived.
-template <typename F>
-bool quietly(Display* dpy, F&& requests) {
-  begin_quiet(dpy);
-  requests();
-  return end_quiet(dpy);
-}
 
 }  // namespace utahgl::glx

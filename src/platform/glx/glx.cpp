@@ -5,6 +5,7 @@
 #include <GL/glxproto.h>
 
 #include <cstdlib>
+#include <mutex>
 #include <string_view>
 #include <unordered_map>
 
@@ -93,12 +94,8 @@ bool pixmap_info(Display* dpy, Pixmap p, XDrawableInfo& out) {
 
 std::shared_ptr<GlxDrawable> make_drawable(Display* dpy, XID xid, GlxDrawable::Kind kind,
                                            const FBConfig& config, bool by_glx) {
-  auto d = std::make_shared<GlxDrawable>();
-  d->dpy = dpy;
-  d->xid = xid;
-  d->kind = kind;
-  d->config = &config;
-  d->made_by_glx = by_glx;
+  auto d = x11::make_surface(dpy, xid, kind, config);
+  d->created = by_glx;
   return d;
 }
 
@@ -108,7 +105,8 @@ int check_window(Display* dpy, ::Window win, const FBConfig& config) {
   XDrawableInfo w;
   if (!window_info(dpy, win, w)) return BadWindow;
   ColorFormat f;
-  if (w.screen != config.screen || !visual_format(dpy, w.visual, w.depth, f) || f != config.format)
+  if (w.screen != config.screen || !x11::visual_format(dpy, w.visual, w.depth, f) ||
+      f != config.format)
     return BadMatch;
   return Success;
 }
@@ -149,11 +147,33 @@ int pbuffer_attribs(const int* attribs, int& width, int& height, bool& preserved
 
 void destroy_glx_drawable(Display* dpy, XID xid, GlxDrawable::Kind kind, int glx_code, int minor) {
   std::shared_ptr<GlxDrawable> d = dpy ? find_drawable(dpy, xid) : nullptr;
-  if (!d || d->kind != kind || !d->made_by_glx) return glx_error(dpy, glx_code, xid, minor);
+  if (!d || d->kind != kind || !d->created) return glx_error(dpy, glx_code, xid, minor);
   remove_drawable(dpy, xid);  // a context it is current to keeps it until released
 }
 
+std::mutex g_drawables_mutex;
+std::vector<std::shared_ptr<GlxDrawable>> g_drawables;
+
 }  // namespace
+
+// Drawables of a closed display (detached: no display) are dropped as others come.
+std::shared_ptr<GlxDrawable> find_drawable(Display* dpy, XID xid) {
+  std::lock_guard lock(g_drawables_mutex);
+  for (const auto& d : g_drawables)
+    if (d->dpy == dpy && d->xid == xid) return d;
+  return nullptr;
+}
+
+void add_drawable(const std::shared_ptr<GlxDrawable>& d) {
+  std::lock_guard lock(g_drawables_mutex);
+  std::erase_if(g_drawables, [](const auto& known) { return known->dpy == nullptr; });
+  g_drawables.push_back(d);
+}
+
+void remove_drawable(Display* dpy, XID xid) {
+  std::lock_guard lock(g_drawables_mutex);
+  std::erase_if(g_drawables, [&](const auto& d) { return d->dpy == dpy && d->xid == xid; });
+}
 
 bool compatible(const FBConfig& a, const FBConfig& b) {
   return a.screen == b.screen && a.format == b.format;
@@ -161,7 +181,7 @@ bool compatible(const FBConfig& a, const FBConfig& b) {
 
 std::shared_ptr<GlxDrawable> drawable_for(Display* dpy, XID xid, const FBConfig& config) {
   std::shared_ptr<GlxDrawable> d = find_drawable(dpy, xid);
-  if (d && d->gone && !d->made_by_glx) {
+  if (d && d->gone && !d->created) {
     remove_drawable(dpy, xid);  // a window destroyed: the XID may name a new one
     d = nullptr;
   }
@@ -243,7 +263,7 @@ UTAHGL_EXPORT int glXGetConfig(Display* dpy, XVisualInfo* vis, int attribute, in
     *value = False;
     return Success;
   }
-  return c->attribute(attribute, *value) ? Success : GLX_BAD_ATTRIBUTE;
+  return glx::attribute(*c, attribute, *value) ? Success : GLX_BAD_ATTRIBUTE;
 }
 
 UTAHGL_EXPORT GLXFBConfig* glXGetFBConfigs(Display* dpy, int screen, int* nelements) {
@@ -269,7 +289,7 @@ UTAHGL_EXPORT int glXGetFBConfigAttrib(Display* dpy, GLXFBConfig config, int att
   if (!display_info(dpy)) return GLX_NO_EXTENSION;
   const FBConfig* c = config_of(dpy, config);
   if (!c) return GLXBadFBConfig;
-  if (!value || !c->attribute(attribute, *value)) return GLX_BAD_ATTRIBUTE;
+  if (!value || !glx::attribute(*c, attribute, *value)) return GLX_BAD_ATTRIBUTE;
   return Success;
 }
 
@@ -288,11 +308,11 @@ UTAHGL_EXPORT GLXWindow glXCreateWindow(Display* dpy, GLXFBConfig config, ::Wind
     remove_drawable(dpy, win);
     known = nullptr;
   }
-  if (known && known->made_by_glx) return x_error(dpy, BadAlloc, win, X_GLXCreateWindow), None;
+  if (known && known->created) return x_error(dpy, BadAlloc, win, X_GLXCreateWindow), None;
   const int status = check_window(dpy, win, *c);
   if (status != Success) return x_error(dpy, status, win, X_GLXCreateWindow), None;
   if (known) {
-    known->made_by_glx = true;
+    known->created = true;
     return win;
   }
   add_drawable(make_drawable(dpy, win, GlxDrawable::Kind::kWindow, *c, true));

@@ -1,4 +1,4 @@
-#include "platform/glx/drawable.h"
+#include "platform/x11/surface.h"
 
 #include <sys/ipc.h>
 #include <sys/shm.h>
@@ -7,29 +7,31 @@
 #include <cstring>
 #include <mutex>
 #include <new>
+#include <thread>
 
 #include "framebuffer/draw_buffer.h"
-#include "platform/glx/display.h"
+#include "platform/x11/display.h"
+#include "state/context.h"
 #include "state/limits.h"
 
-namespace utahgl::glx {
+namespace utahgl::x11 {
 namespace {
 
-std::mutex g_drawables_mutex;
-std::vector<std::shared_ptr<GlxDrawable>> g_drawables;
+std::mutex g_surfaces_mutex;
+std::vector<std::weak_ptr<Surface>> g_surfaces;  // every surface made, for forget_surfaces
 
 constexpr int kBytesPerPixel = 4;
 
 }  // namespace
 
-GlxDrawable::~GlxDrawable() {
+Surface::~Surface() {
   release_image();
   if (gc_ && dpy) XFreeGC(dpy, gc_);
 }
 
 // Runs while XCloseDisplay can still send requests. The memory stays mapped:
 // a context may go on drawing into it until released.
-void GlxDrawable::detach() {
+void Surface::detach() {
   if (gc_) XFreeGC(dpy, gc_);
   gc_ = nullptr;
   if (shm_attached_) XShmDetach(dpy, &shm_);
@@ -38,7 +40,7 @@ void GlxDrawable::detach() {
   gone = true;
 }
 
-void GlxDrawable::release_image() {
+void Surface::release_image() {
   if (shm_attached_) {
     if (dpy) XShmDetach(dpy, &shm_);
     shm_attached_ = false;
@@ -54,7 +56,7 @@ void GlxDrawable::release_image() {
   }
 }
 
-void GlxDrawable::lay_out(uint8_t* data, int width, int height, ptrdiff_t row_bytes) {
+void Surface::lay_out(uint8_t* data, int width, int height, ptrdiff_t row_bytes) {
   fb.width = width;
   fb.height = height;
   fb.color.format = config->buffer_format();
@@ -65,7 +67,7 @@ void GlxDrawable::lay_out(uint8_t* data, int width, int height, ptrdiff_t row_by
 
 // Rows as long as the front's (the image's bytes_per_line), so that one
 // offset addresses a pixel in either.
-void GlxDrawable::make_back(int height) {
+void Surface::make_back(int height) {
   fb.back = {};
   back_pixels_.clear();
   if (!has_back()) return;
@@ -76,21 +78,22 @@ void GlxDrawable::make_back(int height) {
   fb.back.row_stride = -row_bytes;
 }
 
-bool GlxDrawable::shows_on_flush(GLenum draw_buffer) const {
+bool Surface::shows_on_flush(GLenum draw_buffer) const {
   if (kind == Kind::kPbuffer) return false;
   return fb.back.origin == nullptr || names_front(draw_buffer);
 }
 
-void GlxDrawable::swap() {
+void Surface::swap() {
   if (fb.back.origin == nullptr) return;
   const ptrdiff_t row_bytes = -fb.color.row_stride;
   const size_t bytes = static_cast<size_t>(row_bytes) * static_cast<size_t>(fb.height);
   std::memcpy(fb.color.origin - (fb.height - 1) * row_bytes, back_pixels_.data(), bytes);
 }
 
-bool GlxDrawable::make_shm_image(int width, int height) {
+bool Surface::make_shm_image(int width, int height) {
+  if (kind != Kind::kWindow) return false;
   DisplayInfo* info = display_info(dpy);
-  if (!info->shm || kind != Kind::kWindow) return false;
+  if (!info || !info->shm) return false;
   image_ =
       XShmCreateImage(dpy, config->visual, static_cast<unsigned>(config->visual_depth), ZPixmap,
                       nullptr, &shm_, static_cast<unsigned>(width), static_cast<unsigned>(height));
@@ -117,7 +120,7 @@ bool GlxDrawable::make_shm_image(int width, int height) {
   return true;
 }
 
-bool GlxDrawable::make_image(int width, int height) {
+bool Surface::make_image(int width, int height) {
   const ptrdiff_t row_bytes = static_cast<ptrdiff_t>(width) * kBytesPerPixel;
   pixels_.assign(static_cast<size_t>(row_bytes) * static_cast<size_t>(height), 0);
   if (kind != Kind::kPbuffer) {
@@ -131,7 +134,7 @@ bool GlxDrawable::make_image(int width, int height) {
 }
 
 // No buffers: every command draws nothing until an allocation succeeds.
-void GlxDrawable::drop_buffers() {
+void Surface::drop_buffers() {
   release_image();
   pixels_.clear();
   back_pixels_.clear();
@@ -142,7 +145,7 @@ void GlxDrawable::drop_buffers() {
   fb.color.origin = fb.back.origin = nullptr;
 }
 
-bool GlxDrawable::allocate(int width, int height) {
+bool Surface::allocate(int width, int height) {
   width = std::clamp(width, 1, kMaxFramebufferDim);
   height = std::clamp(height, 1, kMaxFramebufferDim);
   release_image();
@@ -167,7 +170,7 @@ bool GlxDrawable::allocate(int width, int height) {
 }
 
 // XGetGeometry, inside a quiet section (a round trip).
-bool GlxDrawable::geometry(int& width, int& height) {
+bool Surface::geometry(int& width, int& height) {
   ::Window root;
   int x, y;
   unsigned w = 0, h = 0, border, depth;
@@ -180,7 +183,7 @@ bool GlxDrawable::geometry(int& width, int& height) {
 
 // The geometry request's round trip also tells that the server has read the
 // image, and brings the errors of the requests before it to the quiet section.
-bool GlxDrawable::present() {
+bool Surface::present() {
   if (gone || !dpy || kind == Kind::kPbuffer || !image_) return !gone;
   int width = 0, height = 0;
   bool alive = false;
@@ -197,9 +200,47 @@ bool GlxDrawable::present() {
   return !gone;
 }
 
-bool GlxDrawable::follow_size() {
+void Surface::pace() {
+  if (swap_interval > 0) {
+    const auto period = std::chrono::microseconds(1000000 * swap_interval / 60);
+    std::this_thread::sleep_until(last_swap + period);
+  }
+  last_swap = std::chrono::steady_clock::now();
+}
+
+Surface::CopyResult Surface::copy_to(Pixmap target) {
+  if (!dpy || gone || !config->visual || !fb.color.origin) return CopyResult::kBadPixmap;
+  ::Window root;
+  int x, y;
+  unsigned w = 0, h = 0, border, depth = 0;
+  Status st = 0;
+  if (!quietly(dpy,
+               [&] { st = XGetGeometry(dpy, target, &root, &x, &y, &w, &h, &border, &depth); }) ||
+      !st)
+    return CopyResult::kBadPixmap;
+  if (static_cast<int>(depth) != config->visual_depth || static_cast<int>(w) != fb.width ||
+      static_cast<int>(h) != fb.height)
+    return CopyResult::kMismatch;
+  const ptrdiff_t row_bytes = -fb.color.row_stride;
+  uint8_t* top = fb.color.origin - (fb.height - 1) * row_bytes;  // X's rows run top-down
+  XImage* image =
+      XCreateImage(dpy, config->visual, static_cast<unsigned>(config->visual_depth), ZPixmap, 0,
+                   reinterpret_cast<char*>(top), w, h, 32, static_cast<int>(row_bytes));
+  if (!image) return CopyResult::kBadPixmap;
+  const bool done = quietly(dpy, [&] {
+    GC gc = XCreateGC(dpy, target, 0, nullptr);
+    XPutImage(dpy, target, gc, image, 0, 0, 0, 0, w, h);
+    XFreeGC(dpy, gc);
+    XSync(dpy, False);
+  });
+  image->data = nullptr;  // the memory is the buffer's
+  XDestroyImage(image);
+  return done ? CopyResult::kDone : CopyResult::kBadPixmap;
+}
+
+bool Surface::follow_size() {
+  if (kind != Kind::kWindow) return !gone;  // pbuffers (of no display, too) and pixmaps
   if (gone || !dpy) return false;
-  if (kind != Kind::kWindow) return true;
   int width = 0, height = 0;
   bool alive = false;
   if (!quietly(dpy, [&] { alive = geometry(width, height); }) || !alive) {
@@ -210,7 +251,7 @@ bool GlxDrawable::follow_size() {
   return allocate(width, height);
 }
 
-void GlxDrawable::pull() {
+void Surface::pull() {
   if (kind != Kind::kPixmap || gone || !dpy || !image_) return;
   quietly(dpy, [&] {
     XGetSubImage(dpy, xid, 0, 0, static_cast<unsigned>(fb.width), static_cast<unsigned>(fb.height),
@@ -218,28 +259,55 @@ void GlxDrawable::pull() {
   });
 }
 
-std::shared_ptr<GlxDrawable> find_drawable(Display* dpy, XID xid) {
-  std::lock_guard lock(g_drawables_mutex);
-  for (const auto& d : g_drawables)
-    if (d->dpy == dpy && d->xid == xid) return d;
-  return nullptr;
+std::shared_ptr<Surface> make_surface(Display* dpy, XID xid, Surface::Kind kind,
+                                      const FBConfig& config) {
+  auto s = std::make_shared<Surface>();
+  s->dpy = dpy;
+  s->xid = xid;
+  s->kind = kind;
+  s->config = &config;
+  std::lock_guard lock(g_surfaces_mutex);
+  std::erase_if(g_surfaces, [](const auto& w) { return w.expired(); });
+  g_surfaces.push_back(s);
+  return s;
 }
 
-void add_drawable(const std::shared_ptr<GlxDrawable>& d) {
-  std::lock_guard lock(g_drawables_mutex);
-  g_drawables.push_back(d);
+void forget_surfaces(Display* dpy) {
+  std::lock_guard lock(g_surfaces_mutex);
+  for (const auto& w : g_surfaces)
+    if (auto s = w.lock(); s && s->dpy == dpy) s->detach();
 }
 
-void remove_drawable(Display* dpy, XID xid) {
-  std::lock_guard lock(g_drawables_mutex);
-  std::erase_if(g_drawables, [&](const auto& d) { return d->dpy == dpy && d->xid == xid; });
+void attach(Context& gl, Surface* draw, Surface* read) {
+  gl.draw_framebuffer = draw ? &draw->fb : nullptr;
+  gl.read_framebuffer = read ? &read->fb : nullptr;
+  gl.flush_front = [&gl, draw] {
+    if (draw && draw->shows_on_flush(gl.color_buffer.draw_buffer)) draw->present();
+  };
+  gl.follow_window = [&gl, draw] {
+    if (draw) follow(gl, *draw);
+  };
+  gl.dirty = kDirtyAll;
+  // §2.11.1: the viewport starts as the whole window when first made current.
+  if (draw && !gl.viewport_initialized) {
+    gl.transform.viewport = {0, 0, draw->fb.width, draw->fb.height};
+    gl.scissor.scissor_box = gl.transform.viewport;  // §4.1.2: likewise
+    gl.viewport_initialized = true;
+  }
 }
 
-void forget_drawables(Display* dpy) {
-  std::lock_guard lock(g_drawables_mutex);
-  for (const auto& d : g_drawables)
-    if (d->dpy == dpy) d->detach();
-  std::erase_if(g_drawables, [&](const auto& d) { return d->dpy == nullptr; });
+void detach(Context& gl) {
+  if (gl.flush_front) gl.flush_front();
+  gl.flush_front = nullptr;
+  gl.follow_window = nullptr;
+  gl.draw_framebuffer = gl.read_framebuffer = nullptr;
 }
 
-}  // namespace utahgl::glx
+bool follow(Context& gl, Surface& s) {
+  const int w = s.fb.width, h = s.fb.height;
+  if (!s.follow_size()) return false;
+  if (s.fb.width != w || s.fb.height != h) gl.dirty = kDirtyAll;
+  return true;
+}
+
+}  // namespace utahgl::x11
