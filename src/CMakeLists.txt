@@ -42,13 +42,19 @@ add_custom_command(TARGET utahgl POST_BUILD
 # LD_LIBRARY_PATH=<build>/dropin. Only this library talks to X.
 find_package(X11 REQUIRED)  # libx11-dev, libxext-dev (MIT-SHM), x11proto-dev (GLX codes)
 # platform/x11: the presentation path and configurations GLX and EGL share.
-file(GLOB UTAHGL_GLX_SOURCES CONFIGURE_DEPENDS platform/glx/*.cpp platform/x11/*.cpp)
+file(GLOB UTAHGL_X11_SOURCES CONFIGURE_DEPENDS platform/x11/*.cpp)
+add_library(utahgl_x11_objects OBJECT ${UTAHGL_X11_SOURCES})  # also in the unit tests
+set_target_properties(utahgl_x11_objects PROPERTIES
+  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(utahgl_x11_objects PUBLIC utahgl_objects X11::X11 X11::Xext)
+file(GLOB UTAHGL_GLX_SOURCES CONFIGURE_DEPENDS platform/glx/*.cpp)
 add_library(utahgl_glx_objects OBJECT ${UTAHGL_GLX_SOURCES})  # also in the unit tests
 set_target_properties(utahgl_glx_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_definitions(utahgl_glx_objects PUBLIC GLX_GLXEXT_PROTOTYPES)
-target_link_libraries(utahgl_glx_objects PUBLIC utahgl_objects X11::X11 X11::Xext)
+target_link_libraries(utahgl_glx_objects PUBLIC utahgl_x11_objects)
 add_library(utahgl_glx SHARED $<TARGET_OBJECTS:utahgl_objects>
+                              $<TARGET_OBJECTS:utahgl_x11_objects>
                               $<TARGET_OBJECTS:utahgl_glx_objects>)
 target_link_libraries(utahgl_glx PRIVATE glm::glm Threads::Threads X11::X11 X11::Xext)
 set_target_properties(utahgl_glx PROPERTIES
@@ -58,3 +64,5 @@ set_target_properties(utahgl_glx PROPERTIES
 target_link_options(utahgl_glx PRIVATE
   -Wl,--version-script=${PROJECT_SOURCE_DIR}/CMakeLists.d/exports-glx.map -Wl,--no-undefined)
 add_dependencies(utahgl utahgl_glx)
+
+include(platform/egl/egl.cmake)  # the EGL face: in libGL.so.1, dropin/libEGL.so.1, glvnd/
