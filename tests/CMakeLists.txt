@@ -8,10 +8,18 @@ file(GLOB_RECURSE UTAHGL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 list(FILTER UTAHGL_TEST_SOURCES EXCLUDE REGEX "/tests/glx/")  # X clients, built in glx/
 list(FILTER UTAHGL_TEST_SOURCES EXCLUDE REGEX "/tests/alloc/")  # own operator new, in alloc/
 
+list(FILTER UTAHGL_TEST_SOURCES EXCLUDE REGEX "/tests/egl/")  # EGL clients, built in egl/
+if(NOT TARGET utahgl_egl_objects)
+  list(FILTER UTAHGL_TEST_SOURCES EXCLUDE REGEX "/tests/platform/egl_")
+endif()
 add_executable(utahgl_tests ${UTAHGL_TEST_SOURCES})
 target_include_directories(utahgl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(utahgl_tests PRIVATE utahgl_objects utahgl_glx_objects utahglu_objects
-                                           GTest::gtest_main glm::glm Threads::Threads)
+target_link_libraries(utahgl_tests PRIVATE utahgl_objects utahgl_x11_objects utahgl_glx_objects
+                                           utahglu_objects GTest::gtest_main glm::glm
+                                           Threads::Threads)
+if(TARGET utahgl_egl_objects)  # the EGL face's configurations and error rules (tests/platform)
+  target_link_libraries(utahgl_tests PRIVATE utahgl_egl_objects)
+endif()
 
 gtest_discover_tests(utahgl_tests
   PROPERTIES LABELS unit
@@ -27,3 +35,5 @@ add_subdirectory(alloc)
 
 # GLX clients of the drop-in libGL.so.1 under their own Xvfb.
 add_subdirectory(glx)
+# EGL clients of the drop-in libEGL.so.1, and xscreensaver's hacks on it.
+add_subdirectory(egl)

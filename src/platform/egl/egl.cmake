@@ -14,7 +14,7 @@ file(GLOB UTAHGL_EGL_SOURCES CONFIGURE_DEPENDS platform/egl/*.cpp)
 add_library(utahgl_egl_objects OBJECT ${UTAHGL_EGL_SOURCES})  # also in the unit tests
 set_target_properties(utahgl_egl_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_compile_definitions(utahgl_egl_objects PUBLIC EGL_EGLEXT_PROTOTYPES)
+target_compile_definitions(utahgl_egl_objects PRIVATE EGL_EGLEXT_PROTOTYPES)
 target_link_libraries(utahgl_egl_objects PUBLIC utahgl_objects X11::X11 X11::Xext)
 target_sources(utahgl_glx PRIVATE $<TARGET_OBJECTS:utahgl_egl_objects>)
 

@@ -221,8 +221,9 @@ Surface::CopyResult Surface::copy_to(Pixmap target) {
   if (static_cast<int>(depth) != config->visual_depth || static_cast<int>(w) != fb.width ||
       static_cast<int>(h) != fb.height)
     return CopyResult::kMismatch;
-  const ptrdiff_t row_bytes = -fb.color.row_stride;
-  uint8_t* top = fb.color.origin - (fb.height - 1) * row_bytes;  // X's rows run top-down
+  const ColorBuffer& rendered = fb.back.origin ? fb.back : fb.color;  // the buffer drawn into
+  const ptrdiff_t row_bytes = -rendered.row_stride;
+  uint8_t* top = rendered.origin - (fb.height - 1) * row_bytes;  // X's rows run top-down
   XImage* image =
       XCreateImage(dpy, config->visual, static_cast<unsigned>(config->visual_depth), ZPixmap, 0,
                    reinterpret_cast<char*>(top), w, h, 32, static_cast<int>(row_bytes));

@@ -68,8 +68,8 @@ struct Surface {
   // Waits out the swap interval since the last swap (GLX_EXT_swap_control,
   // EGL §3.10.3).
   void pace();
-  // eglCopyBuffers (EGL §3.10.2): the front colour buffer onto a pixmap of
-  // the same size and depth.
+  // eglCopyBuffers (EGL §3.10.2): the colour buffer rendered into (the back
+  // one where there is one) onto a pixmap of the same size and depth.
   enum class CopyResult { kDone, kMismatch, kBadPixmap };
   CopyResult copy_to(Pixmap target);
   // Forgets the display: nothing is sent to it any more.

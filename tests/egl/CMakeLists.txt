@@ -1,0 +1,40 @@
+# egl.*: EGL clients of the drop-in libEGL.so.1 and libGL.so.1 (both linked, as
+# xscreensaver's hacks link them), each under an Xvfb of its own (../glx/run.sh), and
+# xscreensaver's GL hacks running on the drop-in folder (hacks.sh).
+find_program(XVFB Xvfb)
+find_package(X11)
+if(NOT XVFB OR NOT TARGET utahgl_egl)
+  return()
+endif()
+
+file(GLOB EGLTEST_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/conformance/scenes/*.c)
+add_executable(egl-client ../glx/client.cpp egl_client.cpp scenes_test.cpp x11_test.cpp
+                          ${EGLTEST_SCENES})
+target_include_directories(egl-client BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/include
+                                                     ${PROJECT_SOURCE_DIR}/conformance/scenes)
+target_compile_definitions(egl-client PRIVATE GL_GLEXT_PROTOTYPES GLX_GLXEXT_PROTOTYPES
+                                              EGL_EGLEXT_PROTOTYPES)
+target_link_libraries(egl-client PRIVATE utahgl_egl utahgl_glx utahglu_objects GTest::gtest
+                                         X11::X11 Threads::Threads ${CMAKE_DL_LIBS} m)
+
+set(EGLTEST_RUN ${PROJECT_SOURCE_DIR}/tests/glx/run.sh)
+macro(egl_client_test name filter)
+  add_test(NAME egl.${name} COMMAND ${EGLTEST_RUN} client $<TARGET_FILE:egl-client>
+                                    $<TARGET_FILE:utahgl_egl> ${filter})
+  set_tests_properties(egl.${name} PROPERTIES LABELS egl TIMEOUT 300)
+endmacro()
+egl_client_test(scenes-window "EglScenes/WindowSurface.*")
+egl_client_test(scenes-pixmap "EglScenes/PixmapSurface.*")
+egl_client_test(scenes-pbuffer "EglScenes/PbufferSurface.*")
+egl_client_test(scenes-surfaceless "EglScenes/SurfacelessPbuffer.*")
+egl_client_test(x11 "EglX11.*")
+egl_client_test(info "EglInfo.*")
+
+# A few of Debian's xscreensaver GL hacks (xscreensaver-gl), which create their contexts
+# with EGL, for a few seconds each on the drop-in folder.
+if(EXISTS /usr/libexec/xscreensaver/gears AND NOT UTAHGL_SANITIZE)
+  add_test(NAME egl.xscreensaver-hacks
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hacks.sh $<TARGET_FILE_DIR:utahgl_egl> gears superquadrics
+                   cubenetic)
+  set_tests_properties(egl.xscreensaver-hacks PROPERTIES LABELS egl TIMEOUT 120)
+endif()
