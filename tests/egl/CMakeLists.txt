@@ -38,3 +38,20 @@ if(EXISTS /usr/libexec/xscreensaver/gears AND NOT UTAHGL_SANITIZE)
                    cubenetic)
   set_tests_properties(egl.xscreensaver-hacks PROPERTIES LABELS egl TIMEOUT 120)
 endif()
+
+# The glvnd vendor: a program of the system's libEGL and libOpenGL selects utahgl by the
+# vendor JSON; with xscreensaver's gears as well (system libEGL and libGL).
+find_library(EGLTEST_SYSTEM_EGL NAMES EGL)       # glvnd's (libegl-dev)
+find_library(EGLTEST_SYSTEM_OPENGL NAMES OpenGL)  # glvnd's (libopengl-dev)
+if(TARGET utahgl_egl_vendor AND EGLTEST_SYSTEM_EGL AND EGLTEST_SYSTEM_OPENGL
+   AND NOT UTAHGL_SANITIZE)
+  add_executable(egl-vendor-client vendor.c)
+  target_include_directories(egl-vendor-client BEFORE PRIVATE /usr/include)
+  target_link_libraries(egl-vendor-client PRIVATE ${EGLTEST_SYSTEM_EGL} ${EGLTEST_SYSTEM_OPENGL})
+  add_dependencies(egl-vendor-client utahgl_egl_vendor)
+  set(EGLTEST_VENDOR_JSON $<TARGET_FILE_DIR:utahgl_egl_vendor>/50_utahgl.json)
+  add_test(NAME egl.glvnd-vendor
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vendor.sh ${EGLTEST_VENDOR_JSON}
+                   $<TARGET_FILE:egl-vendor-client>)
+  set_tests_properties(egl.glvnd-vendor PROPERTIES LABELS egl TIMEOUT 120)
+endif()
