@@ -54,7 +54,8 @@ target_link_options(utahgl_egl_vendor PRIVATE
 add_dependencies(utahgl utahgl_egl_vendor)
 
 # The vendor's JSON (glvnd's egl_vendor.d format): in the build tree naming the
-# library built, installed naming the library installed.
+# library built; installed naming the library by its soname, found on the loader's
+# path as Mesa's 50_mesa.json names libEGL_mesa.so.0 (whatever --prefix is given).
 set(UTAHGL_EGL_VENDOR_JSON [=[{
     "file_format_version" : "1.0.0",
     "ICD" : {
@@ -64,8 +65,7 @@ set(UTAHGL_EGL_VENDOR_JSON [=[{
 ]=])
 string(REPLACE "@path@" "${UTAHGL_GLVND_DIR}/libEGL_utahgl.so.0" json "${UTAHGL_EGL_VENDOR_JSON}")
 file(WRITE ${UTAHGL_GLVND_DIR}/50_utahgl.json "${json}")
-string(REPLACE "@path@" "${CMAKE_INSTALL_FULL_LIBDIR}/libEGL_utahgl.so.0" json
-       "${UTAHGL_EGL_VENDOR_JSON}")
+string(REPLACE "@path@" "libEGL_utahgl.so.0" json "${UTAHGL_EGL_VENDOR_JSON}")
 file(WRITE ${UTAHGL_GLVND_DIR}/install/50_utahgl.json "${json}")
 install(TARGETS utahgl_egl_vendor LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_SKIP)
 install(FILES ${UTAHGL_GLVND_DIR}/install/50_utahgl.json
