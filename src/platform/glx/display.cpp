@@ -141,6 +141,13 @@ void x_error(Display* dpy, int core, XID resource, int minor_opcode) {
   if (d) report(dpy, core, d->glx_opcode, resource, minor_opcode);
 }
 
+XID new_xid(Display* dpy) {
+  LockDisplay(dpy);
+  const XID id = XAllocID(dpy);
+  UnlockDisplay(dpy);
+  return id;
+}
+
 void begin_quiet(Display* dpy) {
   DisplayInfo* d = display_info(dpy);
   std::lock_guard lock(d->quiet_mutex);

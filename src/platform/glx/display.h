@@ -50,6 +50,10 @@ DisplayInfo* display_info(Display* dpy);
 void glx_error(Display* dpy, int glx_code, XID resource, int minor_opcode);
 void x_error(Display* dpy, int core, XID resource, int minor_opcode);
 
+// A new resource ID of the display's (XAllocID under the display's lock, as
+// Xlib requires when other threads use the display).
+XID new_xid(Display* dpy);
+
 // The two halves of quietly.
 void begin_quiet(Display* dpy);
 bool end_quiet(Display* dpy);
