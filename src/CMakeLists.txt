@@ -2,7 +2,7 @@
 file(GLOB_RECURSE UTAHGL_SOURCES CONFIGURE_DEPENDS
      api/*.cpp state/*.cpp geometry/*.cpp raster/*.cpp fragment/*.cpp
      framebuffer/*.cpp platform/*.cpp)
-list(FILTER UTAHGL_SOURCES EXCLUDE REGEX "/platform/glx/")
+list(FILTER UTAHGL_SOURCES EXCLUDE REGEX "/platform/(glx|glvnd)/")
 
 # The objects are shared by the library and by the unit tests, which reach
 # internal functions the export map hides.
@@ -57,3 +57,24 @@ set_target_properties(utahgl_glx PROPERTIES
 target_link_options(utahgl_glx PRIVATE
   -Wl,--version-script=${PROJECT_SOURCE_DIR}/CMakeLists.d/exports-glx.map -Wl,--no-undefined)
 add_dependencies(utahgl utahgl_glx)
+
+# <build>/glvnd/libGLX_utahgl.so.0: the same pipeline and GLX face as a vendor of
+# glvnd's libGLX, which loads it by name: the system's libGL.so.1 (or libGLX.so.0
+# and libOpenGL.so.0) renders on utahgl with __GLX_VENDOR_LIBRARY_NAME=utahgl and
+# LD_LIBRARY_PATH=<build>/glvnd (or the library installed in the libdir).
+add_library(utahgl_glx_vendor SHARED $<TARGET_OBJECTS:utahgl_objects>
+                                     $<TARGET_OBJECTS:utahgl_glx_objects>
+                                     platform/glvnd/glx_vendor.cpp)
+target_include_directories(utahgl_glx_vendor PRIVATE ${PROJECT_SOURCE_DIR}/include
+                                                   ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(utahgl_glx_vendor PRIVATE GL_GLEXT_PROTOTYPES GLX_GLXEXT_PROTOTYPES)
+target_link_libraries(utahgl_glx_vendor PRIVATE glm::glm Threads::Threads X11::X11 X11::Xext)
+set_target_properties(utahgl_glx_vendor PROPERTIES
+  OUTPUT_NAME GLX_utahgl VERSION 0.0.0 SOVERSION 0
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/glvnd
+  LINK_DEPENDS ${PROJECT_SOURCE_DIR}/CMakeLists.d/exports-glx-vendor.map)
+target_link_options(utahgl_glx_vendor PRIVATE
+  -Wl,--version-script=${PROJECT_SOURCE_DIR}/CMakeLists.d/exports-glx-vendor.map
+  -Wl,--no-undefined)
+add_dependencies(utahgl utahgl_glx_vendor)
