@@ -27,3 +27,6 @@ add_subdirectory(alloc)
 
 # GLX clients of the drop-in libGL.so.1 under their own Xvfb.
 add_subdirectory(glx)
+
+# Clients of the system's glvnd libraries with utahgl as their GLX vendor.
+add_subdirectory(glvnd)

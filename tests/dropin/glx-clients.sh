@@ -5,8 +5,10 @@
 #   glx-clients.sh glxinfo DROPIN    glxinfo -B and glxinfo name utahgl, direct rendering
 #   glx-clients.sh glxgears DROPIN   glxgears reports utahgl, draws its three gears and
 #                                    counts frames
+#   glx-clients.sh CLIENT VENDOR vendor   the same through the system's glvnd libGL.so.1, with
+#                                    utahgl as its GLX vendor (VENDOR holds libGLX_utahgl.so.0)
 set -euo pipefail
-what=$1 dropin=$2
+what=$1 dropin=$2 how=${3:-dropin}
 here=$(cd "$(dirname "$0")" && pwd)
 # shellcheck source=../glut/xvfb.sh
 source "$here/../glut/xvfb.sh"
@@ -26,6 +28,11 @@ done
 # Xvfb loads the system libGL itself: LD_LIBRARY_PATH is for the clients only.
 XVFB_SCREEN=1024x768x24 start_xvfb 240 279 || fail "no Xvfb"
 on_utahgl() { LD_LIBRARY_PATH=$dropin "$@"; }
+if [ "$how" = vendor ]; then
+  on_utahgl() { LD_LIBRARY_PATH=$dropin __GLX_VENDOR_LIBRARY_NAME=utahgl "$@"; }
+  on_utahgl ldd "$(command -v "$what")" | grep -Eq "libGL\.so\.1 => /(usr/)?lib/" ||
+    fail "$what does not load the system's libGL.so.1"
+fi
 
 case $what in
   glxinfo)
@@ -35,6 +42,7 @@ case $what in
     grep -q "OpenGL vendor string: utahgl" "$work/b.txt" || fail "glxinfo -B did not load utahgl"
     on_utahgl glxinfo >"$work/full.txt" 2>&1 || fail "glxinfo: $(tail -5 "$work/full.txt")"
     grep -q "client glx vendor string: utahgl" "$work/full.txt" || fail "no utahgl GLX client string"
+    grep -q "server glx vendor string: utahgl" "$work/full.txt" || fail "no utahgl GLX server string"
     grep -q "GLX_ARB_create_context" "$work/full.txt" || fail "no GLX extensions listed"
     visuals=$(grep -c "^0x" "$work/full.txt" || true)
     echo "glxinfo lists $visuals visuals and FBConfigs"
