@@ -4,6 +4,9 @@ include(CMakePackageConfigHelpers)
 install(TARGETS utahgl EXPORT utahglTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The glvnd GLX vendor: libGLX dlopens libGLX_<name>.so.0 by name, so it goes where the
+# dynamic linker looks, the libdir (lib/<multiarch> under /usr; run ldconfig under /usr/local).
+install(TARGETS utahgl_glx_vendor LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_SKIP)
 install(FILES include/GL/gl.h include/GL/glext.h include/GL/osmesa.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/utahgl/GL)
 install(EXPORT utahglTargets NAMESPACE utahgl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/utahgl)
