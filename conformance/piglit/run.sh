@@ -21,6 +21,8 @@ usage() {
 usage: $0 [options]
   --build DIR      build directory (default: <repo>/build); results go to DIR/conformance/piglit
   --dropin DIR     directory holding utahgl's libGL.so.1 (default: <build>/dropin)
+  --vendor DIR     run utahgl instead as glvnd's GLX vendor: the system's libGL.so.1 with
+                   __GLX_VENDOR_LIBRARY_NAME=utahgl and DIR holding libGLX_utahgl.so.0
   --out DIR        where results and logs go (default: <build>/conformance/piglit)
   --list FILE      test list (default: tests.txt next to this script); repeatable, e.g. add
                    tests-slow.txt
@@ -35,12 +37,13 @@ EOF
 }
 
 BUILD="$HERE/../../build"
-GL_VERSION=1.5 DROPIN="" OUT="" ONLY="" MESA_ONLY=0 JOBS=2 TIMEOUT=30
+GL_VERSION=1.5 DROPIN="" VENDOR="" OUT="" ONLY="" MESA_ONLY=0 JOBS=2 TIMEOUT=30
 LISTS=() EXPECTED="$HERE/expected-failures.txt"
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) BUILD=$2; shift 2 ;;
     --dropin) DROPIN=$2; shift 2 ;;
+    --vendor) VENDOR=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
     --list) LISTS+=("$2"); shift 2 ;;
     --expected) EXPECTED=$2; shift 2 ;;
@@ -55,6 +58,12 @@ while [ $# -gt 0 ]; do
 done
 [ ${#LISTS[@]} -gt 0 ] || LISTS=("$HERE/tests.txt")
 DROPIN=${DROPIN:-$BUILD/dropin}
+# How utahgl is reached: the drop-in libGL.so.1, or the system's with utahgl as its vendor.
+UTAHGL_LIB=$DROPIN/libGL.so.1 UTAHGL_ENV=(LD_LIBRARY_PATH="$DROPIN")
+if [ -n "$VENDOR" ]; then
+  UTAHGL_LIB=$VENDOR/libGLX_utahgl.so.0
+  UTAHGL_ENV=(LD_LIBRARY_PATH="$VENDOR" __GLX_VENDOR_LIBRARY_NAME=utahgl)
+fi
 OUT=${OUT:-$BUILD/conformance/piglit}
 
 PIGLIT_BIN=${PIGLIT_BIN:-/usr/lib/x86_64-linux-gnu/piglit/bin}
@@ -146,14 +155,14 @@ done
 UTAHGL=ok
 if [ "$MESA_ONLY" = 1 ]; then
   UTAHGL=not-run
-elif [ ! -e "$DROPIN/libGL.so.1" ]; then
-  echo "no $DROPIN/libGL.so.1 (build target utahgl_glx): every utahgl result reads no-dropin" >&2
+elif [ ! -e "$UTAHGL_LIB" ]; then
+  echo "no $UTAHGL_LIB (build utahgl): every utahgl result reads no-dropin" >&2
   UTAHGL=no-dropin
 elif command -v glxinfo >/dev/null; then
-  renderer=$(DISPLAY=":${DISPLAYS[0]}" LD_LIBRARY_PATH="$DROPIN" timeout 20 glxinfo -B 2>&1 |
+  renderer=$(env DISPLAY=":${DISPLAYS[0]}" "${UTAHGL_ENV[@]}" timeout 20 glxinfo -B 2>&1 |
     grep -i 'renderer string' || true)
   if ! grep -qi utahgl <<<"$renderer"; then
-    echo "LD_LIBRARY_PATH=$DROPIN glxinfo -B does not name utahgl: '$renderer'" >&2
+    echo "${UTAHGL_ENV[*]} glxinfo -B does not name utahgl: '$renderer'" >&2
     exit 2
   fi
 fi
@@ -165,7 +174,7 @@ run_one() {
   log="$OUT/logs/$driver/${cmd//[^A-Za-z0-9_.=-]/_}.txt"
   local -a argv env=(DISPLAY=":$display" PIGLIT_PLATFORM=glx)
   read -ra argv <<<"$cmd"
-  [ "$driver" = utahgl ] && env+=(LD_LIBRARY_PATH="$DROPIN" UTAHGL_GL_VERSION_OVERRIDE="$GL_VERSION")
+  [ "$driver" = utahgl ] && env+=("${UTAHGL_ENV[@]}" UTAHGL_GL_VERSION_OVERRIDE="$GL_VERSION")
   start=$EPOCHREALTIME
   rc=0
   env -u LD_LIBRARY_PATH -u LD_PRELOAD "${env[@]}" timeout -k 5 "$TIMEOUT" \
