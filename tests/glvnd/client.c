@@ -105,6 +105,12 @@ static int pixel_is(int x, int y, int r, int g, int b) {
   return p[0] == r && p[1] == g && p[2] == b;
 }
 
+/* The tests are of utahgl: glvnd falls back to another vendor when utahgl is not found. */
+static int on_utahgl(void) {
+  const char *renderer = (const char *)glGetString(GL_RENDERER);
+  return renderer && strncmp(renderer, "utahgl", 6) == 0;
+}
+
 static void sphere(float r) {
   enum { SLICES = 20 };
   for (int i = 0; i < SLICES; ++i) {
@@ -224,6 +230,7 @@ static int procs(void) {
   PROC(glWindowPos2i);       /* 1.4 */
   PROC(glBlendEquation);     /* 1.4 */
   PROC(glGenBuffers);        /* 1.5 */
+  PROC(glIsBuffer);          /* 1.5 */
   PROC(glBindBuffer);        /* 1.5 */
   PROC(glBufferData);        /* 1.5 */
   PROC(glMapBuffer);         /* 1.5 */
@@ -248,6 +255,7 @@ static int procs(void) {
   GLXPbuffer pbuffer = glXCreatePbuffer_(dpy, config, pattribs);
   check(pbuffer != None, "glXCreatePbuffer through glXGetProcAddress");
   check(glXMakeContextCurrent_(dpy, pbuffer, pbuffer, ctx), "glXMakeContextCurrent");
+  check(on_utahgl(), "procs: not rendered by utahgl");
   check(strncmp((const char *)glGetString(GL_VERSION), "1.", 2) == 0, "GL_VERSION is not 1.x");
 
   GLint i4[4];
@@ -321,6 +329,24 @@ static int procs(void) {
   glXSwapIntervalMESA_(0);
   glXSwapBuffers(dpy, win);
 
+  /* A second context on the same pbuffer keeps its own state; the first keeps its own. */
+  GLXContext other = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, ctx, True);
+  check(other != NULL, "a second context");
+  check(glXMakeContextCurrent_(dpy, pbuffer, pbuffer, other), "the second context current");
+  check(glIsBuffer_(vbo), "the share list's buffer object is not shared");
+  glClearColor(1, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  check(pixel_is(4, 4, 255, 0, 0), "the second context does not draw");
+  check(glXMakeContextCurrent_(dpy, pbuffer, pbuffer, ctx), "the first context current again");
+  glGetFloatv(GL_COLOR_CLEAR_VALUE, f4);
+  check(f4[0] == 0 && f4[3] == 1 && glXGetCurrentContext() == ctx, "the first context's state");
+  glXDestroyContext(dpy, other);
+
+  /* A GL function no one implements: glvnd hands out a stub that does nothing. */
+  void (*unknown)(void) = glXGetProcAddress((const GLubyte *)"glUtahglNoSuchFunction");
+  if (unknown) unknown();
+  check(glGetError() == GL_NO_ERROR, "procs: a GL error");
+
   glXMakeCurrent(dpy, None, NULL);
   check(glXSwapIntervalMESA_(1) == GLX_BAD_CONTEXT, "glXSwapIntervalMESA without a context");
   check(glXGetSwapIntervalMESA_() == 0, "glXGetSwapIntervalMESA without a context");
@@ -328,7 +354,7 @@ static int procs(void) {
   glXDestroyPbuffer(dpy, pbuffer);
   XDestroyWindow(dpy, win);
   XCloseDisplay(dpy);
-  printf("procs: 25 GL and 7 GLX functions by name, all callable\n");
+  printf("procs: 20 GL and 7 GLX functions by name, all callable\n");
   return 0;
 }
 
@@ -351,6 +377,7 @@ static void *work(void *arg) {
     pthread_barrier_wait(&g_barrier);
     return NULL;
   }
+  if (!on_utahgl()) w->failure = "not rendered by utahgl";
   pthread_barrier_wait(&g_barrier); /* every thread's context current: all draw at once */
   const int shade = 40 * (w->index + 1);
   glMatrixMode(GL_PROJECTION);
@@ -420,6 +447,7 @@ static int bad_input(void) {
   GLXPbuffer pbuffer = make_pbuffer(dpy, config);
   GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
   check(ctx && glXMakeContextCurrent(dpy, pbuffer, pbuffer, ctx), "a context current");
+  check(on_utahgl(), "bad-input: not rendered by utahgl");
   glClearColor(0, 1, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT);
 
