@@ -36,7 +36,7 @@ const __GLXapiExports* g_exports = nullptr;
 __GLXvendorInfo* g_self = nullptr;  // utahgl, as libGLX names it
 
 // The GLX extension functions utahgl implements (functions.inc) that are not in
-// libGLX's static GLX 1.4 table: each is reached through a dispatch function.
+// libGLX's static GLX 1.4 table, in the order of kDispatch below.
 enum Extension : int {
   kCreateContextAttribsARB,
   kSwapIntervalEXT,
@@ -45,7 +45,9 @@ enum Extension : int {
   kSwapIntervalSGI,
   kExtensionCount
 };
-std::atomic<int> g_index[kExtensionCount] = {-1, -1, -1, -1, -1};  // -1: not told yet
+// Each one's index in every vendor's dynamic table, from setDispatchIndex; -1
+// until libGLX gives it.
+std::atomic<int> g_index[kExtensionCount];
 
 // `vendor`'s implementation of extension `e`, or nullptr.
 template <typename F>
@@ -60,9 +62,10 @@ F* implementation(__GLXvendorInfo* vendor, Extension e) {
 GLXContext create_context_attribs(Display* dpy, GLXFBConfig config, GLXContext share, Bool direct,
                                   const int* attribs) {
   __GLXvendorInfo* vendor = dpy && config ? g_exports->vendorFromFBConfig(dpy, config) : nullptr;
+  if (!vendor) return glx::glx_error(dpy, GLXBadFBConfig, 0, X_GLXCreateContextAttribsARB), nullptr;
   auto* create =
       implementation<decltype(glXCreateContextAttribsARB)>(vendor, kCreateContextAttribsARB);
-  if (!create) return glx::glx_error(dpy, GLXBadFBConfig, 0, X_GLXCreateContextAttribsARB), nullptr;
+  if (!create) return nullptr;  // a vendor without GLX_ARB_create_context
   GLXContext ctx = create(dpy, config, share, direct, attribs);
   if (ctx && g_exports->addVendorContextMapping(dpy, ctx, vendor) != 0) {
     // Unrecorded, no GLX call could reach it. (Another vendor's context cannot
@@ -77,9 +80,9 @@ GLXContext create_context_attribs(Display* dpy, GLXFBConfig config, GLXContext s
 // GLX_EXT_swap_control: the drawable's vendor.
 void swap_interval_ext(Display* dpy, GLXDrawable drawable, int interval) {
   __GLXvendorInfo* vendor = dpy ? g_exports->vendorFromDrawable(dpy, drawable) : nullptr;
+  if (!vendor) return glx::x_error(dpy, BadWindow, drawable, 0);
   auto* swap_interval = implementation<decltype(glXSwapIntervalEXT)>(vendor, kSwapIntervalEXT);
-  if (!swap_interval) return glx::x_error(dpy, BadWindow, drawable, 0);
-  swap_interval(dpy, drawable, interval);
+  if (swap_interval) swap_interval(dpy, drawable, interval);
 }
 
 // GLX_MESA_swap_control and GLX_SGI_swap_control: the current context's vendor.
@@ -102,25 +105,24 @@ int swap_interval_sgi(int interval) {
 }
 
 struct Dispatch {
-  Extension extension;
+  std::string_view name;
   void* function;
 };
+const Dispatch kDispatch[] = {
+    {"glXCreateContextAttribsARB", reinterpret_cast<void*>(&create_context_attribs)},
+    {"glXSwapIntervalEXT", reinterpret_cast<void*>(&swap_interval_ext)},
+    {"glXSwapIntervalMESA", reinterpret_cast<void*>(&swap_interval_mesa)},
+    {"glXGetSwapIntervalMESA", reinterpret_cast<void*>(&get_swap_interval_mesa)},
+    {"glXSwapIntervalSGI", reinterpret_cast<void*>(&swap_interval_sgi)},
+};
+static_assert(sizeof(kDispatch) / sizeof(kDispatch[0]) == kExtensionCount);
 
-const std::unordered_map<std::string_view, Dispatch>& dispatch_functions() {
-  static const std::unordered_map<std::string_view, Dispatch> table = {
-      {"glXCreateContextAttribsARB",
-       {kCreateContextAttribsARB, reinterpret_cast<void*>(&create_context_attribs)}},
-      {"glXSwapIntervalEXT", {kSwapIntervalEXT, reinterpret_cast<void*>(&swap_interval_ext)}},
-      {"glXSwapIntervalMESA", {kSwapIntervalMESA, reinterpret_cast<void*>(&swap_interval_mesa)}},
-      {"glXGetSwapIntervalMESA",
-       {kGetSwapIntervalMESA, reinterpret_cast<void*>(&get_swap_interval_mesa)}},
-      {"glXSwapIntervalSGI", {kSwapIntervalSGI, reinterpret_cast<void*>(&swap_interval_sgi)}},
-  };
-  return table;
-}
-
-std::string_view name_of(const GLubyte* name) {
-  return name ? std::string_view(reinterpret_cast<const char*>(name)) : std::string_view();
+// The extension `name` names, or kExtensionCount.
+Extension extension_named(const GLubyte* name) {
+  const std::string_view n = name ? reinterpret_cast<const char*>(name) : "";
+  int e = 0;
+  while (e < kExtensionCount && kDispatch[e].name != n) ++e;
+  return static_cast<Extension>(e);
 }
 
 // A screen utahgl has configurations for (24-bit TrueColor visuals).
@@ -137,19 +139,19 @@ void* get_proc_address(const GLubyte* name) {
 #include "platform/glx/functions.inc"
 #undef UTAHGL_GLX_FUNCTION
   };
-  const std::string_view n = name_of(name);
+  const std::string_view n = name ? reinterpret_cast<const char*>(name) : "";
   const auto it = glx.find(n);
   return it != glx.end() ? it->second : reinterpret_cast<void*>(platform::gl_proc(n));
 }
 
 void* get_dispatch_address(const GLubyte* name) {
-  const auto it = dispatch_functions().find(name_of(name));
-  return it != dispatch_functions().end() ? it->second.function : nullptr;
+  const Extension e = extension_named(name);
+  return e < kExtensionCount ? kDispatch[e].function : nullptr;
 }
 
 void set_dispatch_index(const GLubyte* name, int index) {
-  const auto it = dispatch_functions().find(name_of(name));
-  if (it != dispatch_functions().end()) g_index[it->second.extension] = index;
+  const Extension e = extension_named(name);
+  if (e < kExtensionCount) g_index[e] = index;
 }
 
 }  // namespace
@@ -169,6 +171,7 @@ extern "C" __attribute__((visibility("default"))) Bool __glx_Main(uint32_t versi
     return False;
   g_exports = exports;
   g_self = vendor;
+  for (std::atomic<int>& index : g_index) index = -1;
   imports->isScreenSupported = is_screen_supported;
   imports->getProcAddress = get_proc_address;
   imports->getDispatchAddress = get_dispatch_address;
