@@ -19,6 +19,8 @@ PACKAGES=(
   xfonts-base xfonts-75dpi xfonts-100dpi hershey-fonts-data # GLUT bitmap and stroke font data
   xvfb x11-apps netpbm                # windowed tests: X server, xwd screenshots, xwdtopnm
   x11-utils                           # xwininfo: finding the demo windows (demos/demos.sh)
+  libglvnd-core-dev                   # glvnd/libglxabi.h: the GLX vendor libGLX_utahgl.so.0
+  libgl-dev libopengl-dev             # glvnd's libGL, libGLX + libOpenGL: the vendor's test clients
   piglit mesa-utils                   # piglit's GL 1.x tests through the GLX drop-in (conformance/piglit); glxinfo
 )
 missing=()
