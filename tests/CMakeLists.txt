@@ -37,3 +37,6 @@ add_subdirectory(alloc)
 add_subdirectory(glx)
 # EGL clients of the drop-in libEGL.so.1, and xscreensaver's hacks on it.
 add_subdirectory(egl)
+
+# Clients of the system's glvnd libraries with utahgl as their GLX vendor.
+add_subdirectory(glvnd)
