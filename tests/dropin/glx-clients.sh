@@ -30,8 +30,8 @@ XVFB_SCREEN=1024x768x24 start_xvfb 240 279 || fail "no Xvfb"
 on_utahgl() { LD_LIBRARY_PATH=$dropin "$@"; }
 if [ "$how" = vendor ]; then
   on_utahgl() { LD_LIBRARY_PATH=$dropin __GLX_VENDOR_LIBRARY_NAME=utahgl "$@"; }
-  on_utahgl ldd "$(command -v "$what")" | grep -Eq "libGL\.so\.1 => /(usr/)?lib/" ||
-    fail "$what does not load the system's libGL.so.1"
+  libs=$(on_utahgl ldd "$(command -v "$what")")
+  grep -Eq "libGL\.so\.1 => /(usr/)?lib/" <<<"$libs" || fail "$what does not load the system's libGL.so.1"
 fi
 
 case $what in
