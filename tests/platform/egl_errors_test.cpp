@@ -228,6 +228,31 @@ TEST_F(EglErrors, MakeCurrentRules) {
   EXPECT_EQ(eglGetCurrentContext(), EGL_NO_CONTEXT);
 }
 
+// §3.2: eglTerminate invalidates the handles, but what is current stays
+// usable (its configurations too) until released, across a new eglInitialize.
+TEST_F(EglErrors, TerminatedWhileCurrent) {
+  const EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, nullptr);
+  const EGLSurface s = pbuffer(4, 4);
+  ASSERT_TRUE(eglMakeCurrent(dpy, s, s, ctx));
+  ASSERT_TRUE(eglTerminate(dpy));
+  EXPECT_EQ(eglGetCurrentContext(), ctx);
+  ASSERT_TRUE(eglInitialize(dpy, nullptr, nullptr));
+  EGLint v = 0;
+  EXPECT_FALSE(eglQueryContext(dpy, ctx, EGL_CONFIG_ID, &v));
+  EXPECT_EQ(eglGetError(), EGL_BAD_CONTEXT);
+  EXPECT_FALSE(eglGetConfigAttrib(dpy, config, EGL_CONFIG_ID, &v));
+  EXPECT_EQ(eglGetError(), EGL_BAD_CONFIG);  // the old list's handles are foreign now
+  glClearColor(0, 0, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  uint8_t rgba[4] = {};
+  glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  EXPECT_EQ(rgba[2], 255);
+  EXPECT_TRUE(eglSwapBuffers(dpy, s) == EGL_FALSE);
+  EXPECT_EQ(eglGetError(), EGL_BAD_SURFACE);
+  ASSERT_TRUE(eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT));
+  EXPECT_EQ(eglGetCurrentContext(), EGL_NO_CONTEXT);
+}
+
 TEST_F(EglErrors, SwapAndSurfaceRules) {
   const EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, nullptr);
   const EGLSurface s = pbuffer(5, 3);

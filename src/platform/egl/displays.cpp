@@ -150,12 +150,13 @@ EglDisplay* initialized_display(EGLDisplay dpy) {
 
 // A range check (addresses as integers: `c` may be any pointer).
 const Config* EglDisplay::find_config(EGLConfig c) const {
+  if (!configs) return nullptr;
   const auto at = reinterpret_cast<std::uintptr_t>(c);
-  const auto first = reinterpret_cast<std::uintptr_t>(configs.data());
+  const auto first = reinterpret_cast<std::uintptr_t>(configs->data());
   const auto offset = at - first;
-  if (at < first || offset >= configs.size() * sizeof(Config) || offset % sizeof(Config) != 0)
+  if (at < first || offset >= configs->size() * sizeof(Config) || offset % sizeof(Config) != 0)
     return nullptr;
-  return &configs[offset / sizeof(Config)];
+  return &(*configs)[offset / sizeof(Config)];
 }
 
 std::shared_ptr<EglContext> EglDisplay::find_context(EGLContext c) const {
@@ -209,9 +210,11 @@ UTAHGL_EXPORT EGLBoolean eglInitialize(EGLDisplay dpy, EGLint* major, EGLint* mi
     if (d->x) {
       const x11::DisplayInfo* info = x11::display_info(d->x);
       const std::vector<x11::FBConfig>* screen = info ? info->configs(d->screen) : nullptr;
-      d->configs = make_configs(screen ? *screen : std::vector<x11::FBConfig>{}, true);
+      d->configs = std::make_shared<const ConfigList>(
+          make_configs(screen ? *screen : std::vector<x11::FBConfig>{}, true));
     } else {
-      d->configs = make_configs(x11::offscreen_configs(1), false);
+      d->configs =
+          std::make_shared<const ConfigList>(make_configs(x11::offscreen_configs(1), false));
     }
     d->initialized = true;
   }
@@ -255,7 +258,7 @@ UTAHGL_EXPORT EGLBoolean eglGetConfigs(EGLDisplay dpy, EGLConfig* configs, EGLin
   if (!d) return EGL_FALSE;
   if (!num_config) return fail(EGL_BAD_PARAMETER, EGL_FALSE);
   std::vector<const Config*> all;
-  for (const Config& c : d->configs) all.push_back(&c);
+  for (const Config& c : *d->configs) all.push_back(&c);
   write_config_list(all, configs, config_size, num_config);
   return succeed(EGL_TRUE);
 }
@@ -269,7 +272,7 @@ UTAHGL_EXPORT EGLBoolean eglChooseConfig(EGLDisplay dpy, const EGLint* attrib_li
   if (!num_config) return fail(EGL_BAD_PARAMETER, EGL_FALSE);
   std::vector<const Config*> chosen;
   EGLint pixmap = 0;
-  const EGLint status = choose_configs(d->configs, attrib_list, strict(), chosen, pixmap);
+  const EGLint status = choose_configs(*d->configs, attrib_list, strict(), chosen, pixmap);
   if (status != EGL_SUCCESS) return fail(status, EGL_FALSE);
   if (pixmap) {
     if (!d->x) return fail(EGL_BAD_NATIVE_PIXMAP, EGL_FALSE);

@@ -26,8 +26,13 @@ namespace utahgl::egl {
 
 struct EglContext;
 
+// A display's configurations, held by its contexts and surfaces too: after
+// eglTerminate (and a new eglInitialize) what is still current keeps them.
+using ConfigList = std::vector<Config>;
+
 struct EglSurface {
-  std::shared_ptr<x11::Surface> s;
+  std::shared_ptr<x11::Surface> s;  // its FBConfig is one of `configs`
+  std::shared_ptr<const ConfigList> configs;
   const Config* config = nullptr;
   EGLint type = EGL_WINDOW_BIT;  // EGL_WINDOW_BIT, EGL_PIXMAP_BIT or EGL_PBUFFER_BIT
   EGLint swap_behavior = EGL_BUFFER_DESTROYED;
@@ -39,6 +44,7 @@ struct EglDisplay;
 struct EglContext {
   utahgl::Context gl;
   EglDisplay* display = nullptr;
+  std::shared_ptr<const ConfigList> configs;
   const Config* config = nullptr;
   std::shared_ptr<EglSurface> draw, read;
   bool current = false;  // to some thread
@@ -56,7 +62,7 @@ struct EglDisplay {
   Display* x = nullptr;                     // the connection used while initialized
   bool owns_x = false;                      // opened by eglInitialize (the default display)
   bool initialized = false;
-  std::vector<Config> configs;
+  std::shared_ptr<const ConfigList> configs;  // while initialized
   std::vector<std::shared_ptr<EglContext>> contexts;
   std::vector<std::shared_ptr<EglSurface>> surfaces;
   std::vector<std::unique_ptr<EglSync>> syncs;

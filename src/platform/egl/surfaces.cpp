@@ -115,6 +115,7 @@ EGLSurface add_surface(EglDisplay& d, const Config& c, EGLint type,
   e->s = std::move(s);
   e->s->created = true;
   e->s->swap_interval = type == EGL_WINDOW_BIT ? 1 : 0;  // §3.10.3: 1 by default
+  e->configs = d.configs;
   e->config = &c;
   e->type = type;
   d.surfaces.push_back(e);
@@ -234,7 +235,7 @@ void drop_objects(EglDisplay& d) {
   d.contexts.clear();
   d.surfaces.clear();
   d.syncs.clear();
-  d.configs.clear();  // handles of a terminated display are invalid (§3.2)
+  d.configs.reset();  // handles of a terminated display are invalid (§3.2)
   if (d.owns_x && d.x) {
     // Surfaces still current keep drawing into memory; the display is gone for them.
     x11::forget_surfaces(d.x);
@@ -265,6 +266,7 @@ UTAHGL_EXPORT EGLContext eglCreateContext(EGLDisplay dpy, EGLConfig config,
   try {
     auto ctx = std::make_shared<EglContext>();
     ctx->display = d;
+    ctx->configs = d->configs;
     ctx->config = c;
     // §4.2.1, §4.3.2: a context of a double-buffered configuration draws and reads BACK.
     ctx->gl.double_buffered = c->fb.double_buffer;
