@@ -2,7 +2,7 @@
 file(GLOB_RECURSE UTAHGL_SOURCES CONFIGURE_DEPENDS
      api/*.cpp state/*.cpp geometry/*.cpp raster/*.cpp fragment/*.cpp
      framebuffer/*.cpp platform/*.cpp)
-list(FILTER UTAHGL_SOURCES EXCLUDE REGEX "/platform/(glx|x11|egl)/")  # the X faces, below
+list(FILTER UTAHGL_SOURCES EXCLUDE REGEX "/platform/(glx|glvnd|x11|egl)/")  # the X faces, below
 
 # The objects are shared by the library and by the unit tests, which reach
 # internal functions the export map hides.

@@ -1,8 +1,8 @@
 # The EGL face (included by src/CMakeLists.txt, after the GLX one).
 #  - Its objects join libGL.so.1 (utahgl_glx): one pipeline, one current context.
 #  - <build>/dropin/libEGL.so.1 forwards every EGL function to libGL.so.1, which it needs.
-#  - <build>/glvnd/libEGL_utahgl.so.0 and 50_utahgl.json: the glvnd vendor, the pipeline and
-#    the EGL face in one library exporting __egl_Main.
+#  - <build>/glvnd/libEGL_utahgl.so.0 and 50_utahgl.json (platform/glvnd/egl_vendor.cpp): the
+#    glvnd vendor, the pipeline and the EGL face in one library exporting __egl_Main.
 find_path(UTAHGL_EGL_INCLUDE EGL/egl.h)                   # libegl-dev
 find_path(UTAHGL_GLVND_INCLUDE glvnd/libeglabi.h)         # libglvnd-core-dev
 if(NOT UTAHGL_EGL_INCLUDE)
@@ -36,7 +36,7 @@ if(NOT UTAHGL_GLVND_INCLUDE)
   return()
 endif()
 set(UTAHGL_GLVND_DIR ${PROJECT_BINARY_DIR}/glvnd)
-add_library(utahgl_egl_vendor SHARED platform/egl/glvnd/vendor.cpp
+add_library(utahgl_egl_vendor SHARED platform/glvnd/egl_vendor.cpp
                                      $<TARGET_OBJECTS:utahgl_objects>
                                      $<TARGET_OBJECTS:utahgl_egl_objects>
                                      $<TARGET_OBJECTS:utahgl_x11_objects>)

@@ -465,7 +465,7 @@ UTAHGL_EXPORT EGLSurface eglCreatePbufferSurface(EGLDisplay dpy, EGLConfig confi
     a.width = std::min(a.width, kMaxFramebufferDim);
     a.height = std::min(a.height, kMaxFramebufferDim);
   }
-  const XID xid = d->x ? XAllocID(d->x) : None;
+  const XID xid = d->x ? x11::new_xid(d->x) : None;
   auto s = x11::make_surface(d->x, xid, x11::Surface::Kind::kPbuffer, c->fb);
   s->largest_pbuffer = a.largest;
   s->pbuffer_width = a.width;

@@ -13,6 +13,7 @@ using x11::begin_quiet;
 using x11::display_info;
 using x11::DisplayInfo;
 using x11::end_quiet;
+using x11::new_xid;
 using x11::quietly;
 
 // `glx_code` is GLX's error number (GLXBadContext...), `core` a core X one.

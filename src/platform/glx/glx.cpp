@@ -355,7 +355,7 @@ UTAHGL_EXPORT GLXPbuffer glXCreatePbuffer(Display* dpy, GLXFBConfig config, cons
   bool preserved = true, largest = false;
   const int status = pbuffer_attribs(attribs, width, height, preserved, largest);
   if (status != Success) return x_error(dpy, status, 0, X_GLXCreatePbuffer), None;
-  auto d = make_drawable(dpy, XAllocID(dpy), GlxDrawable::Kind::kPbuffer, *c, true);
+  auto d = make_drawable(dpy, new_xid(dpy), GlxDrawable::Kind::kPbuffer, *c, true);
   d->preserved_contents = preserved;
   d->largest_pbuffer = largest;
   d->pbuffer_width = width;

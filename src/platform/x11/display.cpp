@@ -116,6 +116,13 @@ DisplayInfo* display_info(Display* dpy) {
   return g_displays.back().get();
 }
 
+XID new_xid(Display* dpy) {
+  LockDisplay(dpy);
+  const XID id = XAllocID(dpy);
+  UnlockDisplay(dpy);
+  return id;
+}
+
 void begin_quiet(Display* dpy) {
   DisplayInfo* d = display_info(dpy);
   std::lock_guard lock(d->quiet_mutex);

@@ -45,6 +45,10 @@ struct DisplayInfo {
 // configurations) but no longer answers for it.
 DisplayInfo* display_info(Display* dpy);
 
+// A new resource ID of the display's (XAllocID under the display's lock, as
+// Xlib requires when other threads use the display).
+XID new_xid(Display* dpy);
+
 // The two halves of quietly.
 void begin_quiet(Display* dpy);
 bool end_quiet(Display* dpy);
