@@ -92,8 +92,14 @@ TEST(EglX11, WindowSurfaceErrors) {
   const EGLint pbuffer_attrib[] = {EGL_WIDTH, 4, EGL_NONE};
   EXPECT_EQ(eglCreateWindowSurface(dpy, window_config, win, pbuffer_attrib), EGL_NO_SURFACE);
   EXPECT_EQ(eglGetError(), EGL_BAD_ATTRIBUTE);
-  const EGLSurface s = eglCreatePlatformWindowSurface(dpy, window_config, &win, nullptr);
+  const EGLAttrib single[] = {EGL_RENDER_BUFFER, EGL_SINGLE_BUFFER, EGL_NONE};
+  const EGLSurface s = eglCreatePlatformWindowSurface(dpy, window_config, &win, single);
   ASSERT_NE(s, EGL_NO_SURFACE);
+  EGLint v = 0;
+  ASSERT_TRUE(eglQuerySurface(dpy, s, EGL_WIDTH, &v));  // the window's size from the start
+  EXPECT_EQ(v, 32);
+  ASSERT_TRUE(eglQuerySurface(dpy, s, EGL_RENDER_BUFFER, &v));
+  EXPECT_EQ(v, EGL_SINGLE_BUFFER);  // the request; the context says what is used
   EXPECT_EQ(eglCreateWindowSurface(dpy, window_config, win, nullptr), EGL_NO_SURFACE);
   EXPECT_EQ(eglGetError(), EGL_BAD_ALLOC);  // §3.5.1: one surface per window
   const EGLContext ctx = eglCreateContext(dpy, window_config, EGL_NO_CONTEXT, nullptr);
@@ -101,9 +107,6 @@ TEST(EglX11, WindowSurfaceErrors) {
   EXPECT_FALSE(eglMakeCurrent(dpy, s, s, other));
   EXPECT_EQ(eglGetError(), EGL_BAD_MATCH);  // buffers laid out otherwise
   ASSERT_TRUE(eglMakeCurrent(dpy, s, s, ctx));
-  EGLint v = 0;
-  ASSERT_TRUE(eglQuerySurface(dpy, s, EGL_WIDTH, &v));
-  EXPECT_EQ(v, 32);
   ASSERT_TRUE(eglQueryContext(dpy, ctx, EGL_RENDER_BUFFER, &v));
   EXPECT_EQ(v, EGL_BACK_BUFFER);
   // The window follows its size at the swap.

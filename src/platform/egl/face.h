@@ -36,7 +36,8 @@ struct EglSurface {
   const Config* config = nullptr;
   EGLint type = EGL_WINDOW_BIT;  // EGL_WINDOW_BIT, EGL_PIXMAP_BIT or EGL_PBUFFER_BIT
   EGLint swap_behavior = EGL_BUFFER_DESTROYED;
-  EglContext* bound = nullptr;  // the context it is current with, if any
+  EGLint render_buffer = EGL_BACK_BUFFER;  // as eglCreateWindowSurface asked (§3.5.1)
+  EglContext* bound = nullptr;             // the context it is current with, if any
 };
 
 struct EglDisplay;

@@ -67,6 +67,7 @@ bool compatible(const Config& a, const Config& b) {
 struct SurfaceAttribs {
   EGLint width = 0, height = 0;
   bool largest = false;
+  EGLint render_buffer = EGL_BACK_BUFFER;
 };
 
 template <typename A>
@@ -75,9 +76,10 @@ EGLint surface_attribs(const A* attribs, EGLint type, SurfaceAttribs& out) {
     const auto v = static_cast<EGLint>(p[1]);
     const bool pbuffer = type == EGL_PBUFFER_BIT;
     switch (static_cast<EGLint>(p[0])) {
-      case EGL_RENDER_BUFFER:  // a request (§3.5.1): windows render to the back buffer
+      case EGL_RENDER_BUFFER:  // a request (§3.5.1): windows render to their back buffer
         if (type != EGL_WINDOW_BIT) return EGL_BAD_ATTRIBUTE;
         if (v != EGL_BACK_BUFFER && v != EGL_SINGLE_BUFFER) return EGL_BAD_ATTRIBUTE;
+        out.render_buffer = v;
         break;
       case EGL_GL_COLORSPACE:
         if (v == EGL_GL_COLORSPACE_SRGB) return EGL_BAD_MATCH;  // no sRGB buffers
@@ -118,6 +120,7 @@ EGLSurface add_surface(EglDisplay& d, const Config& c, EGLint type,
   e->configs = d.configs;
   e->config = &c;
   e->type = type;
+  e->render_buffer = type == EGL_PIXMAP_BIT ? EGL_SINGLE_BUFFER : EGL_BACK_BUFFER;
   d.surfaces.push_back(e);
   return succeed(static_cast<EGLSurface>(e.get()));
 }
@@ -151,8 +154,11 @@ EGLSurface create_window(EGLDisplay dpy, EGLConfig config, ::Window win, const A
   for (const auto& s : d->surfaces)  // §3.5.1: one surface per window
     if (s->type == EGL_WINDOW_BIT && s->s->xid == win && !s->s->gone)
       return fail(EGL_BAD_ALLOC, EGL_NO_SURFACE);
-  return add_surface(*d, *c, EGL_WINDOW_BIT,
-                     x11::make_surface(d->x, win, x11::Surface::Kind::kWindow, c->fb));
+  auto s = x11::make_surface(d->x, win, x11::Surface::Kind::kWindow, c->fb);
+  if (!s->follow_size()) return fail(EGL_BAD_ALLOC, EGL_NO_SURFACE);  // buffers of its size
+  const EGLSurface e = add_surface(*d, *c, EGL_WINDOW_BIT, std::move(s));
+  d->surfaces.back()->render_buffer = a.render_buffer;
+  return e;
 }
 
 // §3.5.4: a native pixmap of the config's depth and screen.
@@ -520,9 +526,7 @@ UTAHGL_EXPORT EGLBoolean eglQuerySurface(EGLDisplay dpy, EGLSurface surface, EGL
       if (!pbuffer) return succeed(EGL_TRUE);
       v = 0;
       break;
-    case EGL_RENDER_BUFFER:
-      v = s->type == EGL_PIXMAP_BIT ? EGL_SINGLE_BUFFER : EGL_BACK_BUFFER;
-      break;
+    case EGL_RENDER_BUFFER: v = s->render_buffer; break;  // as asked; eglQueryContext: as used
     case EGL_SWAP_BEHAVIOR: v = s->swap_behavior; break;
     case EGL_MULTISAMPLE_RESOLVE: v = EGL_MULTISAMPLE_RESOLVE_DEFAULT; break;
     case EGL_HORIZONTAL_RESOLUTION:
