@@ -28,7 +28,11 @@ constexpr const char* kClientExtensions =
 constexpr const char* kDisplayExtensions =
     "EGL_KHR_create_context EGL_KHR_get_all_proc_addresses EGL_KHR_surfaceless_context";
 
-std::vector<std::unique_ptr<EglDisplay>> g_displays;
+// Never destroyed (nor is what it holds): a library loaded with dlopen after a
+// program registered its atexit handlers (waffle loads libGL/libEGL so for
+// piglit) has its statics destroyed before those handlers, which still call in.
+std::vector<std::unique_ptr<EglDisplay>>& g_displays =
+    *new std::vector<std::unique_ptr<EglDisplay>>;
 
 EGLenum thread_api() { return thread_state().api; }
 
@@ -126,7 +130,7 @@ ThreadState& thread_state() {
 }
 
 std::recursive_mutex& lock() {
-  static std::recursive_mutex m;
+  static std::recursive_mutex& m = *new std::recursive_mutex;  // never destroyed, as g_displays
   return m;
 }
 

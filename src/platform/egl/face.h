@@ -65,6 +65,9 @@ struct EglDisplay {
   bool initialized = false;
   std::shared_ptr<const ConfigList> configs;  // while initialized
   std::vector<std::shared_ptr<EglContext>> contexts;
+  // Destroyed, or their display terminated, while current to a thread: kept
+  // until released (§3.7.2).
+  std::vector<std::shared_ptr<EglContext>> lingering;
   std::vector<std::shared_ptr<EglSurface>> surfaces;
   std::vector<std::unique_ptr<EglSync>> syncs;
 
@@ -74,11 +77,14 @@ struct EglDisplay {
   EglSync* find_sync(EGLSync s) const;
 };
 
-// The calling thread's EGL state (§3.1, §3.7.3).
+// The calling thread's EGL state (§3.1, §3.7.3). Trivially destructible, so
+// that it is still there for a program's atexit handlers: the current context
+// is owned by its display's lists (`contexts`, or `lingering` once its handle
+// is gone).
 struct ThreadState {
   EGLint error = EGL_SUCCESS;
   EGLenum api = EGL_NONE;  // OpenGL ES is not offered, so EGL_NONE until eglBindAPI
-  std::shared_ptr<EglContext> context;
+  EglContext* context = nullptr;
   EglDisplay* display = nullptr;
 };
 ThreadState& thread_state();

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <new>
+#include <utility>
 
 #include "api/entry.h"
 #include "platform/egl/face.h"
@@ -216,16 +217,22 @@ void bind_context(EglDisplay& d, const std::shared_ptr<EglContext>& c,
   if (c->read) c->read->bound = c.get();
   x11::attach(c->gl, c->draw ? c->draw->s.get() : nullptr, c->read ? c->read->s.get() : nullptr);
   ThreadState& t = thread_state();
-  t.context = c;
+  t.context = c.get();
   t.display = &d;
   set_current_context(&c->gl);
+}
+
+// What eglDestroyContext and eglTerminate do to a context: its handle goes; a
+// context current to a thread lingers until released.
+void retire(EglDisplay& d, const std::shared_ptr<EglContext>& c) {
+  if (c->current) d.lingering.push_back(c);
 }
 
 }  // namespace
 
 void release_current() {
   ThreadState& t = thread_state();
-  std::shared_ptr<EglContext> c = std::move(t.context);
+  EglContext* c = std::exchange(t.context, nullptr);
   t.display = nullptr;
   if (!c) return;
   x11::detach(c->gl);
@@ -235,9 +242,11 @@ void release_current() {
   c->read.reset();
   c->current = false;
   set_current_context(nullptr);
+  std::erase_if(c->display->lingering, [&](const auto& p) { return p.get() == c; });  // goes now
 }
 
 void drop_objects(EglDisplay& d) {
+  for (const auto& c : d.contexts) retire(d, c);
   d.contexts.clear();
   d.surfaces.clear();
   d.syncs.clear();
@@ -290,8 +299,10 @@ UTAHGL_EXPORT EGLBoolean eglDestroyContext(EGLDisplay dpy, EGLContext ctx) {
   std::lock_guard l(lock());
   EglDisplay* d = initialized_display(dpy);
   if (!d) return EGL_FALSE;
-  if (!d->find_context(ctx)) return fail(EGL_BAD_CONTEXT, EGL_FALSE);
-  std::erase_if(d->contexts, [&](const auto& c) { return c.get() == ctx; });
+  const std::shared_ptr<EglContext> c = d->find_context(ctx);
+  if (!c) return fail(EGL_BAD_CONTEXT, EGL_FALSE);
+  retire(*d, c);
+  std::erase_if(d->contexts, [&](const auto& p) { return p == c; });
   return succeed(EGL_TRUE);
 }
 
@@ -318,10 +329,10 @@ UTAHGL_EXPORT EGLBoolean eglMakeCurrent(EGLDisplay dpy, EGLSurface draw, EGLSurf
     if (!ds || !rs) return fail(EGL_BAD_SURFACE, EGL_FALSE);
   }
   ThreadState& t = thread_state();
-  if (c->current && t.context != c) return fail(EGL_BAD_ACCESS, EGL_FALSE);
-  if (taken_elsewhere(ds.get(), t.context.get()) && taken_elsewhere(ds.get(), c.get()))
+  if (c->current && t.context != c.get()) return fail(EGL_BAD_ACCESS, EGL_FALSE);
+  if (taken_elsewhere(ds.get(), t.context) && taken_elsewhere(ds.get(), c.get()))
     return fail(EGL_BAD_ACCESS, EGL_FALSE);
-  if (taken_elsewhere(rs.get(), t.context.get()) && taken_elsewhere(rs.get(), c.get()))
+  if (taken_elsewhere(rs.get(), t.context) && taken_elsewhere(rs.get(), c.get()))
     return fail(EGL_BAD_ACCESS, EGL_FALSE);
   for (const EglSurface* s : {ds.get(), rs.get()})
     if (s && !compatible(*c->config, *s->config)) return fail(EGL_BAD_MATCH, EGL_FALSE);
@@ -334,7 +345,7 @@ UTAHGL_EXPORT EGLBoolean eglMakeCurrent(EGLDisplay dpy, EGLSurface draw, EGLSurf
       return fail(error, EGL_FALSE);
     }
   }
-  if (t.context == c && c->draw != ds && c->gl.flush_front)
+  if (t.context == c.get() && c->draw != ds && c->gl.flush_front)
     c->gl.flush_front();  // the implicit glFlush of the surface left
   release_current();
   bind_context(*d, c, std::move(ds), std::move(rs));
@@ -342,7 +353,7 @@ UTAHGL_EXPORT EGLBoolean eglMakeCurrent(EGLDisplay dpy, EGLSurface draw, EGLSurf
 }
 
 UTAHGL_EXPORT EGLContext eglGetCurrentContext(void) {
-  return succeed(static_cast<EGLContext>(thread_state().context.get()));
+  return succeed(static_cast<EGLContext>(thread_state().context));
 }
 
 UTAHGL_EXPORT EGLSurface eglGetCurrentSurface(EGLint readdraw) {

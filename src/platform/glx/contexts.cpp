@@ -16,8 +16,12 @@
 namespace utahgl::glx {
 namespace {
 
-std::mutex g_contexts_mutex;
-std::vector<std::unique_ptr<GlxContext>> g_contexts;
+// Never destroyed (nor is what it holds): a library loaded with dlopen after a
+// program registered its atexit handlers (waffle loads libGL/libEGL so for
+// piglit) has its statics destroyed before those handlers, which still call in.
+std::mutex& g_contexts_mutex = *new std::mutex;
+std::vector<std::unique_ptr<GlxContext>>& g_contexts =
+    *new std::vector<std::unique_ptr<GlxContext>>;
 
 GlxContext* create(Display* dpy, const FBConfig& config, GLXContext share_list) {
   GlxContext* share = nullptr;

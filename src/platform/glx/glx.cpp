@@ -151,8 +151,12 @@ void destroy_glx_drawable(Display* dpy, XID xid, GlxDrawable::Kind kind, int glx
   remove_drawable(dpy, xid);  // a context it is current to keeps it until released
 }
 
-std::mutex g_drawables_mutex;
-std::vector<std::shared_ptr<GlxDrawable>> g_drawables;
+// Never destroyed (nor is what it holds): a library loaded with dlopen after a
+// program registered its atexit handlers (waffle loads libGL/libEGL so for
+// piglit) has its statics destroyed before those handlers, which still call in.
+std::mutex& g_drawables_mutex = *new std::mutex;
+std::vector<std::shared_ptr<GlxDrawable>>& g_drawables =
+    *new std::vector<std::shared_ptr<GlxDrawable>>;
 
 }  // namespace
 

@@ -11,8 +11,12 @@
 namespace utahgl::x11 {
 namespace {
 
-std::mutex g_registry;
-std::vector<std::unique_ptr<DisplayInfo>> g_displays;
+// Never destroyed (nor is what it holds): a library loaded with dlopen after a
+// program registered its atexit handlers (waffle loads libGL/libEGL so for
+// piglit) has its statics destroyed before those handlers, which still call in.
+std::mutex& g_registry = *new std::mutex;
+std::vector<std::unique_ptr<DisplayInfo>>& g_displays =
+    *new std::vector<std::unique_ptr<DisplayInfo>>;
 
 DisplayInfo* lookup(Display* dpy) {
   std::lock_guard lock(g_registry);

@@ -17,8 +17,12 @@
 namespace utahgl::x11 {
 namespace {
 
-std::mutex g_surfaces_mutex;
-std::vector<std::weak_ptr<Surface>> g_surfaces;  // every surface made, for forget_surfaces
+// Never destroyed (nor is what it holds): a library loaded with dlopen after a
+// program registered its atexit handlers (waffle loads libGL/libEGL so for
+// piglit) has its statics destroyed before those handlers, which still call in.
+std::mutex& g_surfaces_mutex = *new std::mutex;
+// Every surface made, for forget_surfaces.
+std::vector<std::weak_ptr<Surface>>& g_surfaces = *new std::vector<std::weak_ptr<Surface>>;
 
 constexpr int kBytesPerPixel = 4;
 
