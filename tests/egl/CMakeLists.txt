@@ -31,15 +31,18 @@ egl_client_test(x11 "EglX11.*")
 egl_client_test(info "EglInfo.*")
 
 # A program that dlopens the drop-in after registering an atexit handler that tears EGL
-# down (as waffle does for piglit): the library's registries outlive its destructors.
-add_executable(egl-atexit atexit.c)
-target_include_directories(egl-atexit BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(egl-atexit PRIVATE X11::X11 ${CMAKE_DL_LIBS})
-add_dependencies(egl-atexit utahgl_egl)
-add_test(NAME egl.atexit COMMAND env LD_LIBRARY_PATH=$<TARGET_FILE_DIR:utahgl_egl>
-                                 ${CMAKE_CURRENT_SOURCE_DIR}/xvfb-run.sh $<TARGET_FILE:egl-atexit>)
-set_tests_properties(egl.atexit PROPERTIES LABELS egl TIMEOUT 60
-                                           PASS_REGULAR_EXPRESSION "teardown done")
+# down (as waffle does for piglit): the library's registries outlive its destructors. Not
+# under the sanitizers, whose runtime must come first in a program's libraries.
+if(NOT UTAHGL_SANITIZE)
+  add_executable(egl-atexit atexit.c)
+  target_include_directories(egl-atexit BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(egl-atexit PRIVATE X11::X11 ${CMAKE_DL_LIBS})
+  add_dependencies(egl-atexit utahgl_egl)
+  add_test(NAME egl.atexit COMMAND env LD_LIBRARY_PATH=$<TARGET_FILE_DIR:utahgl_egl>
+                                   ${CMAKE_CURRENT_SOURCE_DIR}/xvfb-run.sh $<TARGET_FILE:egl-atexit>)
+  set_tests_properties(egl.atexit PROPERTIES LABELS egl TIMEOUT 60
+                                             PASS_REGULAR_EXPRESSION "teardown done")
+endif()
 
 # A few of Debian's xscreensaver GL hacks (xscreensaver-gl), which create their contexts
 # with EGL, for a few seconds each on the drop-in folder.
