@@ -26,12 +26,18 @@ namespace utahgl::egl {
 
 struct EglContext;
 
+// A display's configurations, held by its contexts and surfaces too: after
+// eglTerminate (and a new eglInitialize) what is still current keeps them.
+using ConfigList = std::vector<Config>;
+
 struct EglSurface {
-  std::shared_ptr<x11::Surface> s;
+  std::shared_ptr<x11::Surface> s;  // its FBConfig is one of `configs`
+  std::shared_ptr<const ConfigList> configs;
   const Config* config = nullptr;
   EGLint type = EGL_WINDOW_BIT;  // EGL_WINDOW_BIT, EGL_PIXMAP_BIT or EGL_PBUFFER_BIT
   EGLint swap_behavior = EGL_BUFFER_DESTROYED;
-  EglContext* bound = nullptr;  // the context it is current with, if any
+  EGLint render_buffer = EGL_BACK_BUFFER;  // as eglCreateWindowSurface asked (§3.5.1)
+  EglContext* bound = nullptr;             // the context it is current with, if any
 };
 
 struct EglDisplay;
@@ -39,6 +45,7 @@ struct EglDisplay;
 struct EglContext {
   utahgl::Context gl;
   EglDisplay* display = nullptr;
+  std::shared_ptr<const ConfigList> configs;
   const Config* config = nullptr;
   std::shared_ptr<EglSurface> draw, read;
   bool current = false;  // to some thread
@@ -56,8 +63,11 @@ struct EglDisplay {
   Display* x = nullptr;                     // the connection used while initialized
   bool owns_x = false;                      // opened by eglInitialize (the default display)
   bool initialized = false;
-  std::vector<Config> configs;
+  std::shared_ptr<const ConfigList> configs;  // while initialized
   std::vector<std::shared_ptr<EglContext>> contexts;
+  // Destroyed, or their display terminated, while current to a thread: kept
+  // until released (§3.7.2).
+  std::vector<std::shared_ptr<EglContext>> lingering;
   std::vector<std::shared_ptr<EglSurface>> surfaces;
   std::vector<std::unique_ptr<EglSync>> syncs;
 
@@ -67,11 +77,14 @@ struct EglDisplay {
   EglSync* find_sync(EGLSync s) const;
 };
 
-// The calling thread's EGL state (§3.1, §3.7.3).
+// The calling thread's EGL state (§3.1, §3.7.3). Trivially destructible, so
+// that it is still there for a program's atexit handlers: the current context
+// is owned by its display's lists (`contexts`, or `lingering` once its handle
+// is gone).
 struct ThreadState {
   EGLint error = EGL_SUCCESS;
   EGLenum api = EGL_NONE;  // OpenGL ES is not offered, so EGL_NONE until eglBindAPI
-  std::shared_ptr<EglContext> context;
+  EglContext* context = nullptr;
   EglDisplay* display = nullptr;
 };
 ThreadState& thread_state();

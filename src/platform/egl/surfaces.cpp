@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <new>
+#include <utility>
 
 #include "api/entry.h"
 #include "platform/egl/face.h"
@@ -67,6 +68,7 @@ bool compatible(const Config& a, const Config& b) {
 struct SurfaceAttribs {
   EGLint width = 0, height = 0;
   bool largest = false;
+  EGLint render_buffer = EGL_BACK_BUFFER;
 };
 
 template <typename A>
@@ -75,9 +77,10 @@ EGLint surface_attribs(const A* attribs, EGLint type, SurfaceAttribs& out) {
     const auto v = static_cast<EGLint>(p[1]);
     const bool pbuffer = type == EGL_PBUFFER_BIT;
     switch (static_cast<EGLint>(p[0])) {
-      case EGL_RENDER_BUFFER:  // a request (§3.5.1): windows render to the back buffer
+      case EGL_RENDER_BUFFER:  // a request (§3.5.1): windows render to their back buffer
         if (type != EGL_WINDOW_BIT) return EGL_BAD_ATTRIBUTE;
         if (v != EGL_BACK_BUFFER && v != EGL_SINGLE_BUFFER) return EGL_BAD_ATTRIBUTE;
+        out.render_buffer = v;
         break;
       case EGL_GL_COLORSPACE:
         if (v == EGL_GL_COLORSPACE_SRGB) return EGL_BAD_MATCH;  // no sRGB buffers
@@ -115,8 +118,10 @@ EGLSurface add_surface(EglDisplay& d, const Config& c, EGLint type,
   e->s = std::move(s);
   e->s->created = true;
   e->s->swap_interval = type == EGL_WINDOW_BIT ? 1 : 0;  // §3.10.3: 1 by default
+  e->configs = d.configs;
   e->config = &c;
   e->type = type;
+  e->render_buffer = type == EGL_PIXMAP_BIT ? EGL_SINGLE_BUFFER : EGL_BACK_BUFFER;
   d.surfaces.push_back(e);
   return succeed(static_cast<EGLSurface>(e.get()));
 }
@@ -150,8 +155,11 @@ EGLSurface create_window(EGLDisplay dpy, EGLConfig config, ::Window win, const A
   for (const auto& s : d->surfaces)  // §3.5.1: one surface per window
     if (s->type == EGL_WINDOW_BIT && s->s->xid == win && !s->s->gone)
       return fail(EGL_BAD_ALLOC, EGL_NO_SURFACE);
-  return add_surface(*d, *c, EGL_WINDOW_BIT,
-                     x11::make_surface(d->x, win, x11::Surface::Kind::kWindow, c->fb));
+  auto s = x11::make_surface(d->x, win, x11::Surface::Kind::kWindow, c->fb);
+  if (!s->follow_size()) return fail(EGL_BAD_ALLOC, EGL_NO_SURFACE);  // buffers of its size
+  const EGLSurface e = add_surface(*d, *c, EGL_WINDOW_BIT, std::move(s));
+  d->surfaces.back()->render_buffer = a.render_buffer;
+  return e;
 }
 
 // §3.5.4: a native pixmap of the config's depth and screen.
@@ -209,16 +217,22 @@ void bind_context(EglDisplay& d, const std::shared_ptr<EglContext>& c,
   if (c->read) c->read->bound = c.get();
   x11::attach(c->gl, c->draw ? c->draw->s.get() : nullptr, c->read ? c->read->s.get() : nullptr);
   ThreadState& t = thread_state();
-  t.context = c;
+  t.context = c.get();
   t.display = &d;
   set_current_context(&c->gl);
+}
+
+// What eglDestroyContext and eglTerminate do to a context: its handle goes; a
+// context current to a thread lingers until released.
+void retire(EglDisplay& d, const std::shared_ptr<EglContext>& c) {
+  if (c->current) d.lingering.push_back(c);
 }
 
 }  // namespace
 
 void release_current() {
   ThreadState& t = thread_state();
-  std::shared_ptr<EglContext> c = std::move(t.context);
+  EglContext* c = std::exchange(t.context, nullptr);
   t.display = nullptr;
   if (!c) return;
   x11::detach(c->gl);
@@ -228,13 +242,15 @@ void release_current() {
   c->read.reset();
   c->current = false;
   set_current_context(nullptr);
+  std::erase_if(c->display->lingering, [&](const auto& p) { return p.get() == c; });  // goes now
 }
 
 void drop_objects(EglDisplay& d) {
+  for (const auto& c : d.contexts) retire(d, c);
   d.contexts.clear();
   d.surfaces.clear();
   d.syncs.clear();
-  d.configs.clear();  // handles of a terminated display are invalid (§3.2)
+  d.configs.reset();  // handles of a terminated display are invalid (§3.2)
   if (d.owns_x && d.x) {
     // Surfaces still current keep drawing into memory; the display is gone for them.
     x11::forget_surfaces(d.x);
@@ -265,6 +281,7 @@ UTAHGL_EXPORT EGLContext eglCreateContext(EGLDisplay dpy, EGLConfig config,
   try {
     auto ctx = std::make_shared<EglContext>();
     ctx->display = d;
+    ctx->configs = d->configs;
     ctx->config = c;
     // §4.2.1, §4.3.2: a context of a double-buffered configuration draws and reads BACK.
     ctx->gl.double_buffered = c->fb.double_buffer;
@@ -282,8 +299,10 @@ UTAHGL_EXPORT EGLBoolean eglDestroyContext(EGLDisplay dpy, EGLContext ctx) {
   std::lock_guard l(lock());
   EglDisplay* d = initialized_display(dpy);
   if (!d) return EGL_FALSE;
-  if (!d->find_context(ctx)) return fail(EGL_BAD_CONTEXT, EGL_FALSE);
-  std::erase_if(d->contexts, [&](const auto& c) { return c.get() == ctx; });
+  const std::shared_ptr<EglContext> c = d->find_context(ctx);
+  if (!c) return fail(EGL_BAD_CONTEXT, EGL_FALSE);
+  retire(*d, c);
+  std::erase_if(d->contexts, [&](const auto& p) { return p == c; });
   return succeed(EGL_TRUE);
 }
 
@@ -310,10 +329,10 @@ UTAHGL_EXPORT EGLBoolean eglMakeCurrent(EGLDisplay dpy, EGLSurface draw, EGLSurf
     if (!ds || !rs) return fail(EGL_BAD_SURFACE, EGL_FALSE);
   }
   ThreadState& t = thread_state();
-  if (c->current && t.context != c) return fail(EGL_BAD_ACCESS, EGL_FALSE);
-  if (taken_elsewhere(ds.get(), t.context.get()) && taken_elsewhere(ds.get(), c.get()))
+  if (c->current && t.context != c.get()) return fail(EGL_BAD_ACCESS, EGL_FALSE);
+  if (taken_elsewhere(ds.get(), t.context) && taken_elsewhere(ds.get(), c.get()))
     return fail(EGL_BAD_ACCESS, EGL_FALSE);
-  if (taken_elsewhere(rs.get(), t.context.get()) && taken_elsewhere(rs.get(), c.get()))
+  if (taken_elsewhere(rs.get(), t.context) && taken_elsewhere(rs.get(), c.get()))
     return fail(EGL_BAD_ACCESS, EGL_FALSE);
   for (const EglSurface* s : {ds.get(), rs.get()})
     if (s && !compatible(*c->config, *s->config)) return fail(EGL_BAD_MATCH, EGL_FALSE);
@@ -326,7 +345,7 @@ UTAHGL_EXPORT EGLBoolean eglMakeCurrent(EGLDisplay dpy, EGLSurface draw, EGLSurf
       return fail(error, EGL_FALSE);
     }
   }
-  if (t.context == c && c->draw != ds && c->gl.flush_front)
+  if (t.context == c.get() && c->draw != ds && c->gl.flush_front)
     c->gl.flush_front();  // the implicit glFlush of the surface left
   release_current();
   bind_context(*d, c, std::move(ds), std::move(rs));
@@ -334,7 +353,7 @@ UTAHGL_EXPORT EGLBoolean eglMakeCurrent(EGLDisplay dpy, EGLSurface draw, EGLSurf
 }
 
 UTAHGL_EXPORT EGLContext eglGetCurrentContext(void) {
-  return succeed(static_cast<EGLContext>(thread_state().context.get()));
+  return succeed(static_cast<EGLContext>(thread_state().context));
 }
 
 UTAHGL_EXPORT EGLSurface eglGetCurrentSurface(EGLint readdraw) {
@@ -518,9 +537,7 @@ UTAHGL_EXPORT EGLBoolean eglQuerySurface(EGLDisplay dpy, EGLSurface surface, EGL
       if (!pbuffer) return succeed(EGL_TRUE);
       v = 0;
       break;
-    case EGL_RENDER_BUFFER:
-      v = s->type == EGL_PIXMAP_BIT ? EGL_SINGLE_BUFFER : EGL_BACK_BUFFER;
-      break;
+    case EGL_RENDER_BUFFER: v = s->render_buffer; break;  // as asked; eglQueryContext: as used
     case EGL_SWAP_BEHAVIOR: v = s->swap_behavior; break;
     case EGL_MULTISAMPLE_RESOLVE: v = EGL_MULTISAMPLE_RESOLVE_DEFAULT; break;
     case EGL_HORIZONTAL_RESOLUTION:
