@@ -16,9 +16,10 @@ int elements_per_primitive(GLenum mode);
 // Which diagonal splits the quads of a quad strip (the GL leaves it open): the
 // one from their first vertex to their third in winding order, as llvmpipe
 // splits QUAD_STRIP, or the other one, as Mesa splits EvalMesh2's FILL strips.
-// kPipeline splits quads and quad strips as Mesa's draw pipeline does when a
-// draw needs clipping or an unfilled polygon mode: quads (v0 v1 v3, v1 v2 v3),
-// quad strips (v2 v0 v3, v0 v1 v3).
+// kPipeline splits quads and quad strips as Mesa's draw pipeline does for a
+// draw with an unfilled polygon mode or the polygon stipple: quads (v0 v1 v3,
+// v1 v2 v3), quad strips (v2 v0 v3, v0 v1 v3). Clipping never changes the
+// split (geometry/pipeline.cpp).
 enum class QuadDiagonal { kFirstThird, kSecondFourth, kPipeline };
 
 // §3.5.4: which edges of the assembled triangles are boundary edges, for the

@@ -164,14 +164,16 @@ void derive_point_sizes(const Context& ctx, GLenum mode, const PrimitiveSetup& s
 }
 
 // Mesa sends a draw through its draw pipeline, which splits quads otherwise,
-// when it has an unfilled polygon mode, the polygon stipple or a vertex to
-// clip (a quad strip from EvalMesh2 keeps its own split).
-bool splits_as_pipeline(GLenum mode, QuadDiagonal diagonal, const PrimitiveSetup& setup,
-                        const Workspace& ws) {
-  if ((mode != GL_QUADS && mode != GL_QUAD_STRIP) || diagonal != QuadDiagonal::kFirstThird)
-    return false;
-  if (setup.unfilled() || setup.polygon_stipple) return true;
-  return std::any_of(ws.clip_codes.begin(), ws.clip_codes.end(), [](ClipMask c) { return c != 0; });
+// when it has an unfilled polygon mode or the polygon stipple (a quad strip
+// from EvalMesh2 keeps its own split). Mesa does so for a vertex to clip too,
+// so that a quad's diagonal changes as it crosses the edge of the view
+// volume; utahgl's never depends on clipping: each triangle of the split is
+// clipped on its own, so what is visible of a quad interpolates as unclipped.
+QuadDiagonal quad_diagonal(GLenum mode, QuadDiagonal diagonal, const PrimitiveSetup& setup) {
+  const bool quads = mode == GL_QUADS || mode == GL_QUAD_STRIP;
+  const bool pipeline = setup.unfilled() || setup.polygon_stipple;
+  return quads && diagonal == QuadDiagonal::kFirstThird && pipeline ? QuadDiagonal::kPipeline
+                                                                    : diagonal;
 }
 
 }  // namespace
@@ -191,14 +193,11 @@ void draw(Context& ctx, GLenum mode, const VertexBatch& batch, QuadDiagonal diag
   const EdgeOutput edges{
       flagged ? std::span<const uint8_t>(batch.edge_flag) : std::span<const uint8_t>(), ws.edges};
   const EdgeOutput* edge_output = setup.needs_edges() ? &edges : nullptr;
+  diagonal = quad_diagonal(mode, diagonal, setup);
   assemble(mode, static_cast<uint32_t>(batch.size()), ws.elements, diagonal, edge_output);
   if (ws.elements.empty()) return;
   process_vertices(ctx, batch, setup, ws);
   derive_point_sizes(ctx, mode, setup, batch, ws);
-  if (splits_as_pipeline(mode, diagonal, setup, ws)) {
-    diagonal = QuadDiagonal::kPipeline;
-    assemble(mode, static_cast<uint32_t>(batch.size()), ws.elements, diagonal, edge_output);
-  }
   if (ctx.render_mode.mode != GL_RENDER) return select_or_feed_back(ctx, mode, setup, ws);
   const raster::DrawState& ds = raster::prepare(ctx);
   switch (elements_per_primitive(mode)) {
