@@ -43,6 +43,7 @@ UTAHGL_CAP(GL_SCISSOR_TEST, scissor.scissor_test)
 UTAHGL_CAP(GL_ALPHA_TEST, color_buffer.alpha_test)
 UTAHGL_CAP(GL_BLEND, color_buffer.blend)
 UTAHGL_CAP(GL_COLOR_LOGIC_OP, color_buffer.color_logic_op)
+UTAHGL_CAP(GL_INDEX_LOGIC_OP, color_buffer.index_logic_op)  // GL 1.0's LOGIC_OP; state only in RGBA mode
 UTAHGL_CAP(GL_FOG, fog.fog)
 UTAHGL_CAP(GL_MAP1_COLOR_4, evaluators.map1[kEvalColor4].enabled)
 UTAHGL_CAP(GL_MAP1_INDEX, evaluators.map1[kEvalIndex].enabled)

@@ -244,6 +244,7 @@ struct ColorBufferState {
   GLenum blend_equation = GL_FUNC_ADD;  // one for RGB and alpha in GL 1.x
   glm::vec4 blend_color{0.0f, 0.0f, 0.0f, 0.0f};
   bool color_logic_op = false;
+  bool index_logic_op = false;  // §4.1.10: applies in colour index mode only
   GLenum logic_op_mode = GL_COPY;
   glm::vec4 color_clear_value{0.0f, 0.0f, 0.0f, 0.0f};
   std::array<bool, 4> color_writemask{true, true, true, true};

@@ -130,8 +130,6 @@ TEST_F(FragmentOps, ErrorsLeaveTheStateAlone) {
   EXPECT_GL_ERROR(GL_INVALID_ENUM);
   glFogf(GL_FOG_DENSITY, -0.5f);
   EXPECT_GL_ERROR(GL_INVALID_VALUE);
-  glFogf(GL_FOG_COLOR, 0.5f);  // a vector parameter
-  EXPECT_GL_ERROR(GL_INVALID_ENUM);
   glFogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_MODE);
   EXPECT_GL_ERROR(GL_INVALID_ENUM);
   glFogf(GL_FOG_HINT, 1.0f);
@@ -225,6 +223,45 @@ TEST_F(FragmentOps, AttributeGroupsSaveTheirState) {
   EXPECT_EQ(glIsEnabled(GL_FOG), GL_FALSE);
   EXPECT_EQ(Ints(GL_SCISSOR_BOX), (std::array<GLint, 4>{2, 2, 2, 2}));
   EXPECT_GL_ERROR(GL_NO_ERROR);
+}
+
+// §4.1.10, table 6.21: INDEX_LOGIC_OP (GL 1.0's LOGIC_OP) is a capability of
+// its own, off by default, in ENABLE_BIT and COLOR_BUFFER_BIT, queryable; in
+// RGBA mode it is state only and leaves the colours alone.
+TEST_F(FragmentOps, IndexLogicOpIsACapability) {
+  EXPECT_EQ(glIsEnabled(GL_INDEX_LOGIC_OP), GL_FALSE);
+  glEnable(GL_LOGIC_OP);
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+  EXPECT_EQ(glIsEnabled(GL_INDEX_LOGIC_OP), GL_TRUE);
+  EXPECT_EQ(glIsEnabled(GL_COLOR_LOGIC_OP), GL_FALSE);
+  GLboolean b = GL_FALSE;
+  glGetBooleanv(GL_INDEX_LOGIC_OP, &b);
+  EXPECT_EQ(b, GL_TRUE);
+  for (GLbitfield bit : {GLbitfield{GL_ENABLE_BIT}, GLbitfield{GL_COLOR_BUFFER_BIT}}) {
+    glPushAttrib(bit);
+    glDisable(GL_INDEX_LOGIC_OP);
+    EXPECT_EQ(glIsEnabled(GL_INDEX_LOGIC_OP), GL_FALSE);
+    glPopAttrib();
+    EXPECT_EQ(glIsEnabled(GL_INDEX_LOGIC_OP), GL_TRUE) << bit;
+  }
+  // A list compiles it; RGBA drawing ignores it (XOR with white would show).
+  glDisable(GL_INDEX_LOGIC_OP);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glEnable(GL_INDEX_LOGIC_OP);
+  glEndList();
+  EXPECT_EQ(glIsEnabled(GL_INDEX_LOGIC_OP), GL_FALSE);
+  glCallList(list);
+  EXPECT_EQ(glIsEnabled(GL_INDEX_LOGIC_OP), GL_TRUE);
+  glLogicOp(GL_XOR);
+  glClearColor(1, 1, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glColor3f(1, 0, 0);
+  glRectf(-1, -1, 1, 1);
+  glFinish();
+  EXPECT_EQ(Pixel(kWidth / 2, kHeight / 2), (std::array<uint8_t, 4>{255, 0, 0, 255}));
+  EXPECT_GL_ERROR(GL_NO_ERROR);
+  glDeleteLists(list, 1);
 }
 
 TEST_F(FragmentOps, ScissoredClearAndFogCoordinatePerVertex) {

@@ -193,17 +193,13 @@ TEST_F(ApiStateDefaults, CapabilitiesOff) {
 }
 
 // Tables 6.6-6.7: vertex arrays are disabled, queryable with glIsEnabled (and glGet) but
-// client state: glEnable of them is INVALID_ENUM (§2.8).
+// client state (§2.8; glEnable of them is Mesa's leniency: tests/api/leniency_test.cpp).
 TEST_F(ApiStateDefaults, VertexArrays) {
   for (GLenum a : {GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY,
                    GL_EDGE_FLAG_ARRAY, GL_INDEX_ARRAY}) {
     EXPECT_EQ(glIsEnabled(a), GL_FALSE);
     EXPECT_EQ(GetInt(a), 0);
     EXPECT_GL_ERROR(GL_NO_ERROR);
-    glEnable(a);
-    EXPECT_GL_ERROR(GL_INVALID_ENUM);
-    glDisable(a);
-    EXPECT_GL_ERROR(GL_INVALID_ENUM);
   }
   // Sizes, types and strides: ApiArrays.Defaults.
 }
@@ -215,8 +211,9 @@ TEST_F(ApiStateDefaults, NotYetImplementedCapabilitiesAreUnknownEnums) {
 #define UTAHGL_CAP(c) \
   { c, #c }
   const std::pair<GLenum, const char*> caps[] = {
-      UTAHGL_CAP(GL_INDEX_LOGIC_OP),      UTAHGL_CAP(GL_SAMPLE_ALPHA_TO_COVERAGE),
-      UTAHGL_CAP(GL_SAMPLE_ALPHA_TO_ONE), UTAHGL_CAP(GL_SAMPLE_COVERAGE),
+      UTAHGL_CAP(GL_SAMPLE_ALPHA_TO_COVERAGE),
+      UTAHGL_CAP(GL_SAMPLE_ALPHA_TO_ONE),
+      UTAHGL_CAP(GL_SAMPLE_COVERAGE),
       UTAHGL_CAP(GL_MULTISAMPLE),
   };
 #undef UTAHGL_CAP
