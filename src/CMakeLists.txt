@@ -15,6 +15,11 @@ target_include_directories(utahgl_objects
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(utahgl_objects PUBLIC GL_GLEXT_PROTOTYPES)
 target_link_libraries(utahgl_objects PUBLIC glm::glm Threads::Threads)
+# Entry points keep their stack frames, so the error log (UTAHGL_DEBUG_ERRORS,
+# state/leniency.cpp) names the command that recorded the error.
+file(GLOB UTAHGL_API_SOURCES CONFIGURE_DEPENDS api/*.cpp)
+set_source_files_properties(${UTAHGL_API_SOURCES}
+  PROPERTIES COMPILE_OPTIONS -fno-optimize-sibling-calls)
 
 add_library(utahgl SHARED $<TARGET_OBJECTS:utahgl_objects>)
 add_library(utahgl::utahgl ALIAS utahgl)

@@ -10,6 +10,8 @@ list(FILTER UTAHGL_TEST_SOURCES EXCLUDE REGEX "/tests/alloc/")  # own operator n
 
 add_executable(utahgl_tests ${UTAHGL_TEST_SOURCES})
 target_include_directories(utahgl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# tests/api/leniency_test.cpp holds the README's table of leniencies to the code's.
+target_compile_definitions(utahgl_tests PRIVATE UTAHGL_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
 target_link_libraries(utahgl_tests PRIVATE utahgl_objects utahgl_glx_objects utahglu_objects
                                            GTest::gtest_main glm::glm Threads::Threads)
 

@@ -6,12 +6,13 @@ namespace utahgl::api {
 namespace {
 
 // The parameters as the command reads them, once: FOG_COLOR given as
-// integers maps as a signed colour (§2.7, table 2.9); a scalar form has one value.
+// integers maps as a signed colour (§2.7, table 2.9); a scalar form has one
+// value, converted plainly (the colour of Mesa's leniency, as Mesa converts it).
 template <typename T>
 glm::vec4 fog_params(GLenum pname, const T* v, bool scalar) {
   glm::vec4 p(0.0f);
-  const bool color = pname == GL_FOG_COLOR;
-  const int n = !scalar && color ? 4 : 1;
+  const bool color = pname == GL_FOG_COLOR && !scalar;
+  const int n = color ? 4 : 1;
   for (int i = 0; i < n; ++i) p[i] = color ? normalized(v[i]) : plain(v[i]);
   return p;
 }
@@ -27,7 +28,8 @@ bool is_fog_mode(GLenum mode) { return mode == GL_LINEAR || mode == GL_EXP || mo
 
 void exec_fog(Context& ctx, GLenum pname, const glm::vec4& v, bool scalar) {
   UTAHGL_OUTSIDE_BEGIN_END(ctx);
-  if (reject(ctx, scalar && pname == GL_FOG_COLOR, GL_INVALID_ENUM)) return;
+  const bool vector = pname == GL_FOG_COLOR;
+  if (reject(ctx, scalar && vector && !lenient(ctx, Leniency::kScalarFog), GL_INVALID_ENUM)) return;
   FogState& f = ctx.fog;
   const float s = v[0];
   switch (pname) {

@@ -23,6 +23,11 @@ bool scalar_light_pname(GLenum p) {
          p == GL_LINEAR_ATTENUATION || p == GL_QUADRATIC_ATTENUATION;
 }
 
+// Mesa's leniency: a scalar form names any parameter, as (v, 0, 0, 0).
+bool scalar_light_accepted(const Context& ctx, GLenum p) {
+  return scalar_light_pname(p) || lenient(ctx, Leniency::kScalarLight);
+}
+
 bool color_pname(GLenum p) {
   return p == GL_AMBIENT || p == GL_DIFFUSE || p == GL_SPECULAR || p == GL_EMISSION ||
          p == GL_AMBIENT_AND_DIFFUSE || p == GL_LIGHT_MODEL_AMBIENT;
@@ -192,7 +197,7 @@ void get_material(GLenum face, GLenum pname, T* out) {
 
 void exec_light(Context& ctx, GLenum name, GLenum pname, const glm::vec4& params, bool scalar) {
   UTAHGL_OUTSIDE_BEGIN_END(ctx);
-  if (reject(ctx, scalar && !scalar_light_pname(pname), GL_INVALID_ENUM)) return;
+  if (reject(ctx, scalar && !scalar_light_accepted(ctx, pname), GL_INVALID_ENUM)) return;
   Light* l = light_of(ctx, name);
   if (reject(ctx, !l, GL_INVALID_ENUM)) return;
   set_light(ctx, *l, pname, params);
@@ -200,7 +205,9 @@ void exec_light(Context& ctx, GLenum name, GLenum pname, const glm::vec4& params
 
 void exec_light_model(Context& ctx, GLenum pname, const glm::vec4& v, bool scalar) {
   UTAHGL_OUTSIDE_BEGIN_END(ctx);
-  if (reject(ctx, scalar && pname == GL_LIGHT_MODEL_AMBIENT, GL_INVALID_ENUM)) return;
+  const bool vector = pname == GL_LIGHT_MODEL_AMBIENT;
+  if (reject(ctx, scalar && vector && !lenient(ctx, Leniency::kScalarLightModel), GL_INVALID_ENUM))
+    return;
   LightingState& l = ctx.lighting;
   switch (pname) {
     case GL_LIGHT_MODEL_AMBIENT: l.light_model_ambient = v; break;

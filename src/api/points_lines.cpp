@@ -41,7 +41,8 @@ void exec_point_parameter(Context& ctx, GLenum pname, const glm::vec3& v, bool s
     case GL_POINT_SIZE_MAX: size = &p.point_size_max; break;
     case GL_POINT_FADE_THRESHOLD_SIZE: size = &p.point_fade_threshold_size; break;
     case GL_POINT_DISTANCE_ATTENUATION:
-      if (reject(ctx, scalar, GL_INVALID_ENUM)) return;
+      if (reject(ctx, scalar && !lenient(ctx, Leniency::kScalarPointParameter), GL_INVALID_ENUM))
+        return;
       p.point_distance_attenuation = v;
       return;
     default: record_error(ctx, GL_INVALID_ENUM); return;

@@ -78,7 +78,7 @@ bool capability(const Context& c, GLenum cap, bool& on) {
     return true;
 #include "state/capabilities.inc"
 #undef UTAHGL_CAP
-// Read-only here: glEnableClientState sets these (§2.8).
+// glEnableClientState sets these (§2.8); glEnable only as a leniency.
 #define UTAHGL_CLIENT_ARRAY(name, kind, pointer_name)   \
   case name:                                            \
     on = c.vertex_array[client_array(c, kind)].enabled; \
@@ -136,6 +136,14 @@ bool set_capability(Context& ctx, GLenum cap, bool on) {
     return true;
 #include "state/capabilities.inc"
 #undef UTAHGL_CAP
+// §2.8: client state, which glEnable sets only as Mesa's leniency does.
+#define UTAHGL_CLIENT_ARRAY(name, kind, pointer_name)              \
+  case name:                                                       \
+    if (!lenient(ctx, Leniency::kEnableClientArray)) return false; \
+    ctx.vertex_array[client_array(ctx, kind)].enabled = on;        \
+    return true;
+#include "state/client_arrays.inc"
+#undef UTAHGL_CLIENT_ARRAY
     default: return false;
   }
 }

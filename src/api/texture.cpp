@@ -290,11 +290,13 @@ bool env_values(const TextureEnv& env, GLenum target, GLenum pname, Values& out)
   return true;
 }
 
+// The vector forms read four values for the colour, integers mapped as signed
+// colours; a scalar form's one value converts plainly (Mesa's leniency, as Mesa).
 template <typename T>
 glm::vec4 env_params(GLenum pname, const T* v, bool scalar) {
   glm::vec4 p(0.0f);
-  const bool color = pname == GL_TEXTURE_ENV_COLOR;
-  const int n = color && !scalar ? 4 : 1;
+  const bool color = pname == GL_TEXTURE_ENV_COLOR && !scalar;
+  const int n = color ? 4 : 1;
   for (int i = 0; i < n; ++i) p[i] = color ? normalized(v[i]) : plain(v[i]);
   return p;
 }
@@ -406,7 +408,9 @@ void exec_tex_env(Context& ctx, GLenum target, GLenum pname, const glm::vec4& v,
     return;
   }
   if (reject(ctx, target != GL_TEXTURE_ENV, GL_INVALID_ENUM)) return;
-  if (reject(ctx, scalar && pname == GL_TEXTURE_ENV_COLOR, GL_INVALID_ENUM)) return;
+  const bool vector = pname == GL_TEXTURE_ENV_COLOR;
+  if (reject(ctx, scalar && vector && !lenient(ctx, Leniency::kScalarTexEnv), GL_INVALID_ENUM))
+    return;
   set_env(ctx, env, pname, v);
 }
 
@@ -422,11 +426,11 @@ void exec_tex_gen(Context& ctx, GLenum coord, GLenum pname, const glm::dvec4& v,
       return;
     }
     case GL_OBJECT_PLANE:
-      if (reject(ctx, scalar, GL_INVALID_ENUM)) return;
+      if (reject(ctx, scalar && !lenient(ctx, Leniency::kScalarTexGen), GL_INVALID_ENUM)) return;
       g.object_plane = glm::vec4(v);
       return;
     case GL_EYE_PLANE: {
-      if (reject(ctx, scalar, GL_INVALID_ENUM)) return;
+      if (reject(ctx, scalar && !lenient(ctx, Leniency::kScalarTexGen), GL_INVALID_ENUM)) return;
       // §2.11.4: to eye coordinates by the inverse of the model-view matrix in
       // force now, (p1 p2 p3 p4) M^-1.
       const glm::dmat4 inverse = glm::inverse(glm::dmat4(ctx.transform.modelview.top()));

@@ -16,6 +16,7 @@
 
 #include "state/buffer_objects.h"
 #include "state/evaluators.h"
+#include "state/leniency.h"
 #include "state/limits.h"
 #include "state/lists.h"
 #include "state/matrix_stack.h"
@@ -353,6 +354,10 @@ struct Context {
   RenderModeState render_mode;  // §5.2-5.3
 
   GLenum error = GL_NO_ERROR;
+  // Read at creation (state/leniency.h): UTAHGL_STRICT turns Mesa's leniencies
+  // off, UTAHGL_DEBUG_ERRORS logs each recorded error.
+  bool strict = strict_from_environment();
+  bool log_errors = log_errors_from_environment();
   uint32_t dirty = kDirtyAll;
   DerivedState derived;
 
@@ -397,8 +402,13 @@ inline int texture_coordinate_units(const TextureState& t) {
 
 // §2.5: only the first error is kept until glGetError reads it.
 inline void record_error(Context& ctx, GLenum error) {
+  if (ctx.log_errors) log_error(error);
   if (ctx.error == GL_NO_ERROR) ctx.error = error;
 }
+
+// True when a call GL 1.5 rejects but Mesa accepts is to be accepted
+// (state/leniencies.inc names each case `l`).
+inline bool lenient(const Context& ctx, [[maybe_unused]] Leniency l) { return !ctx.strict; }
 
 // A share list (GLX share_list, OSMesa's sharelist): display lists, buffer
 // objects and texture objects become common to both contexts.

@@ -181,15 +181,13 @@ TEST_F(ApiArrays, PointerErrors) {
   EXPECT_GL_ERROR(GL_NO_ERROR);
 }
 
-// §2.8: the arrays are client state, not capabilities.
+// §2.8: the arrays are client state, not capabilities (glEnable of them is
+// Mesa's leniency: tests/api/leniency_test.cpp).
 TEST_F(ApiArrays, ClientStateErrors) {
   glEnableClientState(GL_LIGHTING);
   EXPECT_GL_ERROR(GL_INVALID_ENUM);
   glDisableClientState(GL_DEPTH_TEST);
   EXPECT_GL_ERROR(GL_INVALID_ENUM);
-  glEnable(GL_VERTEX_ARRAY);
-  EXPECT_GL_ERROR(GL_INVALID_ENUM);
-  EXPECT_EQ(glIsEnabled(GL_VERTEX_ARRAY), GL_FALSE);
   void* ptr = nullptr;
   glGetPointerv(GL_VERTEX_ARRAY, &ptr);
   EXPECT_GL_ERROR(GL_INVALID_ENUM);

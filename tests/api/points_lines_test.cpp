@@ -61,8 +61,6 @@ TEST_F(ApiPointsLines, ErrorsChangeNothing) {
        GL_INVALID_VALUE},
       {"PointParameter bogus", [] { glPointParameterf(kBogus, 1.0f); }, GL_INVALID_ENUM},
       {"PointParameterfv bogus", [] { glPointParameterfv(kBogus, attenuation); }, GL_INVALID_ENUM},
-      {"scalar DISTANCE_ATTENUATION",
-       [] { glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 1.0f); }, GL_INVALID_ENUM},
       {"inside Begin/End",
        [] {
          glBegin(GL_POINTS);

@@ -319,7 +319,6 @@ TEST_F(TextureState, EnvironmentIsSetAndChecked) {
       {GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_ONE, GL_INVALID_ENUM},
       {GL_TEXTURE_ENV, GL_RGB_SCALE, 3.0f, GL_INVALID_VALUE},
       {GL_TEXTURE_ENV, GL_ALPHA_SCALE, 0.5f, GL_INVALID_VALUE},
-      {GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, 1.0f, GL_INVALID_ENUM},  // scalar form
       {GL_TEXTURE_ENV, GL_TEXTURE_LOD_BIAS, 1.0f, GL_INVALID_ENUM},
       {GL_TEXTURE_ENV, GL_TEXTURE_MIN_FILTER, GL_NEAREST, GL_INVALID_ENUM},
       {GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_ENV_MODE, GL_REPLACE, GL_INVALID_ENUM},
@@ -401,11 +400,8 @@ TEST_F(TextureState, TexGenModesAndPlanes) {
   glGetTexGeniv(GL_R, GL_OBJECT_PLANE, ip);
   EXPECT_EQ(std::vector<GLint>(ip, ip + 4), std::vector<GLint>({1, 0, 8, 1}));  // rounded
   EXPECT_GL_ERROR(GL_NO_ERROR);
-  // The scalar forms take the mode only; unknown coordinates and names.
-  glTexGenf(GL_S, GL_OBJECT_PLANE, 1.0f);
-  EXPECT_GL_ERROR(GL_INVALID_ENUM);
-  glTexGeni(GL_S, GL_EYE_PLANE, 1);
-  EXPECT_GL_ERROR(GL_INVALID_ENUM);
+  // Unknown coordinates and names (the scalar forms of the planes are Mesa's
+  // leniency: tests/api/leniency_test.cpp).
   glTexGeni(GL_S + 4, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
   EXPECT_GL_ERROR(GL_INVALID_ENUM);
   glTexGeniv(GL_S, GL_TEXTURE_ENV_MODE, plane);
