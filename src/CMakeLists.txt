@@ -16,6 +16,11 @@ target_include_directories(utahgl_objects
 target_compile_definitions(utahgl_objects PUBLIC GL_GLEXT_PROTOTYPES)
 target_link_libraries(utahgl_objects PUBLIC glm::glm Threads::Threads)
 
+# GL_VERSION's vendor information is the project version (api/query.cpp): one definition,
+# on the one file, so a new version rebuilds only that.
+set_source_files_properties(api/query.cpp PROPERTIES
+  COMPILE_DEFINITIONS "UTAHGL_PROJECT_VERSION=\"${PROJECT_VERSION}\"")
+
 add_library(utahgl SHARED $<TARGET_OBJECTS:utahgl_objects>)
 add_library(utahgl::utahgl ALIAS utahgl)
 target_link_libraries(utahgl PRIVATE glm::glm Threads::Threads)

@@ -13,6 +13,10 @@ target_include_directories(utahgl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(utahgl_tests PRIVATE utahgl_objects utahgl_glx_objects utahglu_objects
                                            GTest::gtest_main glm::glm Threads::Threads)
 
+# api/version_test.cpp checks GL_VERSION against the project version.
+set_source_files_properties(api/version_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS "UTAHGL_PROJECT_VERSION=\"${PROJECT_VERSION}\"")
+
 gtest_discover_tests(utahgl_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)

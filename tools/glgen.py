@@ -32,20 +32,28 @@ GLEXT_EXTENSIONS = ["GL_ARB_depth_texture", "GL_ARB_occlusion_query",
                     "GL_ARB_texture_env_crossbar", "GL_ARB_texture_env_dot3",
                     "GL_ARB_texture_mirrored_repeat", "GL_ARB_transpose_matrix",
                     "GL_ARB_vertex_buffer_object", "GL_ARB_window_pos",
-                    "GL_EXT_blend_color", "GL_EXT_blend_func_separate",
+                    "GL_EXT_abgr", "GL_EXT_bgra", "GL_EXT_blend_color", "GL_EXT_blend_func_separate",
                     "GL_EXT_blend_minmax", "GL_EXT_blend_subtract",
                     "GL_EXT_copy_texture", "GL_EXT_draw_range_elements",
                     "GL_EXT_fog_coord", "GL_EXT_multi_draw_arrays",
+                    "GL_EXT_packed_pixels", "GL_EXT_point_parameters",
                     "GL_EXT_rescale_normal", "GL_EXT_secondary_color",
                     "GL_EXT_separate_specular_color", "GL_EXT_shadow_funcs",
-                    "GL_EXT_subtexture", "GL_EXT_texture", "GL_EXT_texture3D",
+                    "GL_EXT_stencil_wrap", "GL_EXT_subtexture", "GL_EXT_texture",
+                    "GL_EXT_texture3D", "GL_EXT_texture_cube_map",
                     "GL_EXT_texture_env_add", "GL_EXT_texture_env_combine",
                     "GL_EXT_texture_lod_bias", "GL_EXT_texture_object",
                     "GL_EXT_vertex_array", "GL_IBM_texture_mirrored_repeat",
+                    "GL_INGR_blend_func_separate", "GL_NV_blend_square",
+                    "GL_NV_texgen_reflection",
                     "GL_SGIS_generate_mipmap", "GL_SGIS_texture_border_clamp",
                     "GL_SGIS_texture_edge_clamp", "GL_SGIS_texture_lod"]
+# Names the registry lacks that Mesa, GLEW and vendor drivers use for a GL 1.x feature:
+# GL_EXT_texture_edge_clamp is SGIS_texture_edge_clamp (CLAMP_TO_EDGE, 0x812F, core in 1.2).
+UNREGISTERED_EXTENSIONS = ["GL_EXT_texture_edge_clamp"]
 # Everything GL_EXTENSIONS names: gl.h's extensions (Mesa's split) and glext.h's.
 IMPLEMENTED_EXTENSIONS = sorted(GL_H_EXTENSIONS + GLEXT_EXTENSIONS)
+ADVERTISED_EXTENSIONS = sorted(IMPLEMENTED_EXTENSIONS + UNREGISTERED_EXTENSIONS)
 # The entry points the library exports (every GL 1.x command).
 EXPORTED_FEATURES = ["GL_VERSION_1_0", "GL_VERSION_1_1", "GL_VERSION_1_2",
                      "GL_VERSION_1_3", "GL_VERSION_1_4", "GL_VERSION_1_5"]
@@ -239,7 +247,7 @@ def alias_table(reg):
                 raise SystemExit(f"glgen: {x} command {c} is no alias of a GL 1.x command")
             ret, plist = reg.signature(c)
             out.append(f"UTAHGL_ALIAS({ret}, {c}, {target}, ({plist}), ({', '.join(args)}))")
-    out.append(f'#define UTAHGL_EXTENSIONS "{" ".join(IMPLEMENTED_EXTENSIONS)}"')
+    out.append(f'#define UTAHGL_EXTENSIONS "{" ".join(ADVERTISED_EXTENSIONS)}"')
     return "\n".join(out) + "\n"
 
 

@@ -1,9 +1,11 @@
 // §6.1: state queries, enables, errors, strings, hints, Flush and Finish.
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cstdlib>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
+#include <mutex>
 #include <string>
 
 #include "api/get_conversion.h"
@@ -154,16 +156,25 @@ GLenum* hint_target(Context& ctx, GLenum target) {
   }
 }
 
-// UTAHGL_GL_VERSION_OVERRIDE=1.N (as Mesa's MESA_GL_VERSION_OVERRIDE) claims a
-// version not complete yet, so that test suites run the tests of that version.
+// §6.1.11: "<major>.<minor> <vendor information>". Every GL 1.5 command and all of its state
+// are implemented: "1.5 utahgl <project version>". UTAHGL_GL_VERSION_OVERRIDE=1.N (N = 0...5,
+// as Mesa's MESA_GL_VERSION_OVERRIDE) claims a lower version, for programs and tests that take
+// another path below 1.5; a higher or malformed value is ignored, with one line on stderr.
 const char* version_string() {
-  static const std::string version = [] {
-    const char* o = std::getenv("UTAHGL_GL_VERSION_OVERRIDE");
-    const bool valid = o && o[0] == '1' && o[1] == '.' && o[2] >= '0' && o[2] <= '5' && !o[3];
-    const std::string number = valid ? o : "1.0";
-    return number + " utahgl 0.1.0 (partial GL 1.5, see the README support matrix)";
+  static const std::array<std::string, 6> versions = [] {
+    std::array<std::string, 6> v;
+    for (int n = 0; n < 6; ++n) v[n] = "1." + std::to_string(n) + " utahgl " UTAHGL_PROJECT_VERSION;
+    return v;
   }();
-  return version.c_str();
+  const char* o = std::getenv("UTAHGL_GL_VERSION_OVERRIDE");
+  if (!o) return versions[5].c_str();
+  if (o[0] == '1' && o[1] == '.' && o[2] >= '0' && o[2] <= '5' && !o[3])
+    return versions[o[2] - '0'].c_str();
+  static std::once_flag warned;
+  std::call_once(warned, [o] {
+    std::fprintf(stderr, "utahgl: UTAHGL_GL_VERSION_OVERRIDE=%s ignored: only 1.0 to 1.5\n", o);
+  });
+  return versions[5].c_str();
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ namespace utahgl {
 constexpr int format_components(GLenum format) {
   switch (format) {
     case GL_RGBA:
-    case GL_BGRA: return 4;
+    case GL_BGRA:
+    case GL_ABGR_EXT: return 4;
     case GL_RGB:
     case GL_BGR: return 3;
     case GL_LUMINANCE_ALPHA: return 2;
@@ -77,11 +78,13 @@ constexpr PackedType packed_type(GLenum type) {
 constexpr bool is_packed(GLenum type) { return packed_type(type).bytes != 0; }
 
 // §3.6.4: a packed type goes only with a format of as many components, and
-// only with formats of colour (RGB for three, RGBA or BGRA for four; table 3.8).
+// only with formats of colour (RGB for three, RGBA or BGRA for four; table 3.8;
+// EXT_abgr's ABGR_EXT for four too, as EXT_packed_pixels lets it).
 constexpr bool packed_format_matches(GLenum format, GLenum type) {
   const PackedType p = packed_type(type);
   if (p.bytes == 0) return true;
-  return p.components == 3 ? format == GL_RGB : format == GL_RGBA || format == GL_BGRA;
+  return p.components == 3 ? format == GL_RGB
+                           : format == GL_RGBA || format == GL_BGRA || format == GL_ABGR_EXT;
 }
 
 // Bytes per element (tables 3.5 and 3.8).
@@ -124,6 +127,7 @@ constexpr ComponentChannels format_channels(GLenum format) {
   switch (format) {
     case GL_RGBA: return {4, {0, 1, 2, 3}, false};
     case GL_BGRA: return {4, {2, 1, 0, 3}, false};
+    case GL_ABGR_EXT: return {4, {3, 2, 1, 0}, false};  // EXT_abgr: RGBA reversed
     case GL_RGB: return {3, {0, 1, 2, 0}, false};
     case GL_BGR: return {3, {2, 1, 0, 0}, false};
     case GL_RED: return {1, {0, 0, 0, 0}, false};
@@ -141,6 +145,7 @@ constexpr bool is_color_format(GLenum format) {
   switch (format) {
     case GL_RGBA:
     case GL_BGRA:
+    case GL_ABGR_EXT:
     case GL_RGB:
     case GL_BGR:
     case GL_RED:

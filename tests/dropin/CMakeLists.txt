@@ -16,3 +16,9 @@ foreach(_client glxinfo glxgears)
                    $<TARGET_FILE_DIR:utahgl_glx>)
   set_tests_properties(dropin.${_client} PROPERTIES LABELS dropin TIMEOUT 60 SKIP_RETURN_CODE 77)
 endforeach()
+
+# dropin.glewinfo: Debian's glewinfo and visualinfo (glew-utils), unmodified, on utahgl's
+# libGL.so.1: GLEW sees GL 1.5 and every advertised extension with all their entry points.
+add_test(NAME dropin.glewinfo
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glew.sh $<TARGET_FILE_DIR:utahgl_glx>)
+set_tests_properties(dropin.glewinfo PROPERTIES LABELS dropin TIMEOUT 60 SKIP_RETURN_CODE 77)
