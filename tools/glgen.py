@@ -24,7 +24,7 @@ GLEXT_FEATURES = ["GL_VERSION_1_2", "GL_VERSION_1_3", "GL_VERSION_1_4", "GL_VERS
 # EXT_texture_object's Gen, Delete, Is and AreResident commands are no aliases
 # in the registry (their GLX protocol differs) but are the core commands here,
 # as in Mesa: an EXT command whose core namesake takes the same parameters is.
-GLEXT_EXTENSIONS = ["GL_ARB_depth_texture", "GL_ARB_occlusion_query",
+GLEXT_EXTENSIONS = ["GL_ARB_depth_texture", "GL_ARB_multisample", "GL_ARB_occlusion_query",
                     "GL_ARB_point_parameters", "GL_ARB_shadow",
                     "GL_ARB_texture_border_clamp", "GL_ARB_texture_compression",
                     "GL_ARB_texture_cube_map",

@@ -53,6 +53,8 @@ struct Value {
 
 int depth_bits(const Context& c) { return c.draw_framebuffer ? c.draw_framebuffer->depth.bits : 0; }
 
+int samples(const Context& c) { return c.draw_framebuffer ? c.draw_framebuffer->samples : 0; }
+
 int accum_bits(const Context& c) { return c.draw_framebuffer ? c.draw_framebuffer->accum.bits : 0; }
 
 int stencil_bits(const Context& c) {

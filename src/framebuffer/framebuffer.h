@@ -59,6 +59,9 @@ struct Framebuffer {
   DepthBuffer depth;
   StencilBuffer stencil;
   AccumBuffer accum;
+  // §3.2.1: SAMPLES, the samples per pixel of the multisample buffer; 0 for a
+  // single-sample framebuffer (SAMPLE_BUFFERS 0).
+  int samples = 0;
 
   bool has_depth() const { return depth.bits > 0; }
   bool has_stencil() const { return stencil.bits > 0; }

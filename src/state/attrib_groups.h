@@ -31,6 +31,7 @@ struct ServerAttribs {
   LineState line;
   PolygonState polygon;
   PolygonStippleState polygon_stipple;
+  MultisampleState multisample;
   DepthState depth;
   ColorBufferState color_buffer;
   StencilState stencil;

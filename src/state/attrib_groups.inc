@@ -81,7 +81,8 @@ UTAHGL_ATTRIB(GL_TEXTURE_BIT, texture)
 #undef UTAHGL_CAP
 UTAHGL_ATTRIB(GL_ENABLE_BIT, texture.units)
 
-// Groups with no state in utahgl yet (nothing to save): MULTISAMPLE_BIT.
+// §3.2.1: the multisample enables (also ENABLE_BIT's) and the coverage value and invert.
+UTAHGL_ATTRIB(GL_MULTISAMPLE_BIT, multisample)
 
 // Tables 6.6-6.8 and 6.18: client state.
 UTAHGL_CLIENT_ATTRIB(GL_CLIENT_PIXEL_STORE_BIT, pack)

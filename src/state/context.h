@@ -175,6 +175,17 @@ struct PolygonStippleState {
   PolygonStippleState() { pattern.fill(~0u); }
 };
 
+// §3.2.1: multisampling (the Multisampling table of §6.2, MULTISAMPLE_BIT; the
+// four flags are also enables). SAMPLE_BUFFERS and SAMPLES are the framebuffer's.
+struct MultisampleState {
+  bool multisample = true;
+  bool sample_alpha_to_coverage = false;
+  bool sample_alpha_to_one = false;
+  bool sample_coverage = false;
+  float sample_coverage_value = 1.0f;  // clamped to [0, 1] when given
+  bool sample_coverage_invert = false;
+};
+
 // Table 6.12: points (§3.3), with the point parameters of GL 1.4.
 struct PointState {
   float point_size = 1.0f;
@@ -331,6 +342,7 @@ struct Context {
   LineState line;
   PolygonState polygon;
   PolygonStippleState polygon_stipple;
+  MultisampleState multisample;
   DepthState depth;
   StencilState stencil;
   ScissorState scissor;

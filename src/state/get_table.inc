@@ -94,6 +94,11 @@ UTAHGL_GET(GL_FRONT_FACE, kInt, c.polygon.front_face)
 UTAHGL_GET(GL_POLYGON_MODE, kInt, c.polygon.polygon_mode)
 UTAHGL_GET(GL_POLYGON_OFFSET_FACTOR, kFloat, c.polygon.polygon_offset_factor)
 UTAHGL_GET(GL_POLYGON_OFFSET_UNITS, kFloat, c.polygon.polygon_offset_units)
+// §3.2.1: multisampling; SAMPLE_BUFFERS and SAMPLES describe the draw framebuffer.
+UTAHGL_GET(GL_SAMPLE_COVERAGE_VALUE, kFloat, c.multisample.sample_coverage_value)
+UTAHGL_GET(GL_SAMPLE_COVERAGE_INVERT, kBool, c.multisample.sample_coverage_invert)
+UTAHGL_GET(GL_SAMPLE_BUFFERS, kInt, samples(c) > 0 ? 1 : 0)
+UTAHGL_GET(GL_SAMPLES, kInt, samples(c))
 
 UTAHGL_GET(GL_DEPTH_FUNC, kInt, c.depth.depth_func)
 UTAHGL_GET(GL_DEPTH_WRITEMASK, kBool, c.depth.depth_writemask)

@@ -445,16 +445,5 @@ TEST_F(ApiErrors, HugeViewportIsClampedNotAnError) {
   EXPECT_EQ(vp[3], max[1]);
 }
 
-// Commands not implemented yet exist (programs load) and raise INVALID_ENUM
-// (their first parameter names what they act on) or INVALID_OPERATION, and
-// change nothing. Move a command out of this list when it is implemented.
-TEST_F(ApiErrors, UnimplementedCommandsRaiseAnErrorAndChangeNothing) {
-  SetNonDefaultState();
-  ASSERT_GL_ERROR(GL_NO_ERROR);
-  ExpectErrorsAndNoChange({
-      {"glSampleCoverage", [&] { glSampleCoverage(0.5f, GL_FALSE); }, GL_INVALID_OPERATION},
-  });
-}
-
 }  // namespace
 }  // namespace utahgl_test

@@ -215,9 +215,7 @@ TEST_F(ApiStateDefaults, NotYetImplementedCapabilitiesAreUnknownEnums) {
 #define UTAHGL_CAP(c) \
   { c, #c }
   const std::pair<GLenum, const char*> caps[] = {
-      UTAHGL_CAP(GL_INDEX_LOGIC_OP),      UTAHGL_CAP(GL_SAMPLE_ALPHA_TO_COVERAGE),
-      UTAHGL_CAP(GL_SAMPLE_ALPHA_TO_ONE), UTAHGL_CAP(GL_SAMPLE_COVERAGE),
-      UTAHGL_CAP(GL_MULTISAMPLE),
+      UTAHGL_CAP(GL_INDEX_LOGIC_OP),
   };
 #undef UTAHGL_CAP
   std::string accepted;
