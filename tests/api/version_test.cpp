@@ -45,6 +45,7 @@ const std::map<std::string, std::vector<std::string>>& advertised() {
   static const std::map<std::string, std::vector<std::string>> table = [] {
     std::map<std::string, std::vector<std::string>> t;
     t["GL_ARB_depth_texture"] = {};
+    t["GL_ARB_multisample"] = {"glSampleCoverageARB"};
     t["GL_ARB_multitexture"] = family("glMultiTexCoord", {1, 2, 3, 4}, {"d", "f", "i", "s"}, "ARB");
     for (const char* f : {"glActiveTextureARB", "glClientActiveTextureARB"})
       t["GL_ARB_multitexture"].push_back(f);
@@ -172,7 +173,7 @@ TEST_F(ApiVersion, EveryAdvertisedCommandResolvesThroughOSMesaAndGlx) {
           << extension << ": " << name;
     }
   }
-  EXPECT_EQ(commands, 138);
+  EXPECT_EQ(commands, 139);
   EXPECT_EQ(OSMesaGetProcAddress("glNoSuchCommandEXT"), nullptr);
   EXPECT_EQ(glXGetProcAddressARB(reinterpret_cast<const GLubyte*>("glNoSuchCommandEXT")), nullptr);
 }
