@@ -20,6 +20,7 @@ PACKAGES=(
   xvfb x11-apps netpbm                # windowed tests: X server, xwd screenshots, xwdtopnm
   x11-utils                           # xwininfo: finding the demo windows (demos/demos.sh)
   piglit mesa-utils                   # piglit's GL 1.x tests through the GLX drop-in (conformance/piglit); glxinfo
+  glew-utils                          # glewinfo, visualinfo: GLEW programs on the drop-in (dropin.glewinfo)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -8,4 +8,12 @@ if(TARGET utahgl_glx AND NOT UTAHGL_SANITIZE)
   # Its own two Xvfb servers and both cores: alone, and long enough for the whole list.
   set_tests_properties(piglit.glx PROPERTIES LABELS "conformance;piglit" TIMEOUT 900
                                              SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  # piglit.full: the whole GL 1.x list of piglit's quick profile (tests-full.txt, made by
+  # make-list.py), label piglit-full, which scripts/test.sh leaves out: ctest -L piglit-full.
+  add_test(NAME piglit.full
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh --build ${CMAKE_BINARY_DIR} --dropin
+                   $<TARGET_FILE_DIR:utahgl_glx> --list ${CMAKE_CURRENT_SOURCE_DIR}/tests-full.txt
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/full --timeout 60)
+  set_tests_properties(piglit.full PROPERTIES LABELS "piglit-full" TIMEOUT 5400
+                                              SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()

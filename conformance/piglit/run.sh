@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Runs Debian's prebuilt piglit GL 1.x tests (tests.txt) on Mesa (the system's libGL, llvmpipe)
-# and on utahgl (LD_LIBRARY_PATH=<dropin>, whose libGL.so.1 is utahgl's GLX face) under private
-# Xvfb servers, and prints one row per test: test, Mesa result, utahgl result, verdict.
+# and on utahgl (LD_LIBRARY_PATH=<dropin>, whose libGL.so.1 is utahgl's GLX face and libEGL.so.1
+# its EGL face) under private Xvfb servers, and prints one row per test: test, Mesa result,
+# utahgl result, verdict. utahgl claims what it implements, GL 1.5: no version override.
 #
 #   pass             utahgl passes (and Mesa does)
 #   expected-fail    utahgl fails, and expected-failures.txt names the missing feature
 #   skip-on-mesa     Mesa does not pass: the test says nothing about utahgl, not counted
 #   UNEXPECTED FAIL  Mesa passes, utahgl does not, and the test is not listed
 #   UNEXPECTED PASS  listed as an expected failure but passes: the list must be updated
-#   CRASH / TIMEOUT  utahgl died of a signal or hit the per-test timeout;
+#   CRASH / TIMEOUT  utahgl died of a signal or hit the per-test timeout (and Mesa did not);
 #                    never acceptable, even for a listed test
 #
 # Exit status: 0 when every row is pass, expected-fail or skip-on-mesa; 1 otherwise; 2 on a
@@ -28,14 +29,18 @@ usage: $0 [options]
   --only REGEX     run only the tests whose command matches REGEX (bash =~)
   --jobs N         parallel workers, one Xvfb each (default: 2)
   --timeout S      per-test timeout in seconds (default: 30)
-  --gl-version V   GL version utahgl claims (UTAHGL_GL_VERSION_OVERRIDE; default 1.5), so that
-                   piglit runs the tests of GL 1.1 to 1.5 instead of skipping them
+  --platform P     piglit's window system: glx (default) or x11_egl (EGL on X11, through
+                   libEGL.so.1: utahgl's from --dropin)
+  --display-base N first X display number tried for the workers' Xvfb servers (default 90;
+                   taken numbers are skipped)
   --mesa-only      run Mesa only (to develop the list); the utahgl column reads not-run
+  --utahgl-only    run utahgl only (make-list.py's probe); the Mesa column reads not-run and
+                   the exit status is 0 whatever the results
 EOF
 }
 
 BUILD="$HERE/../../build"
-GL_VERSION=1.5 DROPIN="" OUT="" ONLY="" MESA_ONLY=0 JOBS=2 TIMEOUT=30
+DROPIN="" OUT="" ONLY="" MESA_ONLY=0 UTAHGL_ONLY=0 JOBS=2 TIMEOUT=30 PLATFORM=glx DISPLAY_BASE=90
 LISTS=() EXPECTED="$HERE/expected-failures.txt"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -47,13 +52,21 @@ while [ $# -gt 0 ]; do
     --only) ONLY=$2; shift 2 ;;
     --jobs) JOBS=$2; shift 2 ;;
     --timeout) TIMEOUT=$2; shift 2 ;;
-    --gl-version) GL_VERSION=$2; shift 2 ;;
+    --platform) PLATFORM=$2; shift 2 ;;
+    --display-base) DISPLAY_BASE=$2; shift 2 ;;
     --mesa-only) MESA_ONLY=1; shift ;;
+    --utahgl-only) UTAHGL_ONLY=1; shift ;;
     -h | --help) usage; exit 0 ;;
     *) usage >&2; exit 2 ;;
   esac
 done
 [ ${#LISTS[@]} -gt 0 ] || LISTS=("$HERE/tests.txt")
+case $PLATFORM in
+  glx) FACE=libGL.so.1 ;;
+  x11_egl) FACE=libEGL.so.1 ;;
+  *) usage >&2; exit 2 ;;
+esac
+[[ "$DISPLAY_BASE" =~ ^[0-9]+$ ]] || { usage >&2; exit 2; }
 DROPIN=${DROPIN:-$BUILD/dropin}
 OUT=${OUT:-$BUILD/conformance/piglit}
 
@@ -129,7 +142,7 @@ start_xvfb() {
   return 1
 }
 DISPLAYS=()
-n=90
+n=$DISPLAY_BASE
 for ((w = 0; w < JOBS; w++)); do
   for ((try = 0; ; try++)); do
     n=$(free_display "$n")
@@ -141,20 +154,25 @@ for ((w = 0; w < JOBS; w++)); do
   n=$((n + 1))
 done
 
-# utahgl must really be the libGL.so.1 that LD_LIBRARY_PATH brings in: otherwise the utahgl
-# column would silently be Mesa's.
-UTAHGL=ok
+# utahgl must really be the library (libGL.so.1, or libEGL.so.1 for x11_egl) that
+# LD_LIBRARY_PATH brings in: otherwise the utahgl column would silently be Mesa's.
+UTAHGL=ok MESA=ok
+[ "$UTAHGL_ONLY" = 0 ] || MESA=not-run
 if [ "$MESA_ONLY" = 1 ]; then
   UTAHGL=not-run
-elif [ ! -e "$DROPIN/libGL.so.1" ]; then
-  echo "no $DROPIN/libGL.so.1 (build target utahgl_glx): every utahgl result reads no-dropin" >&2
+elif [ ! -e "$DROPIN/$FACE" ]; then
+  echo "no $DROPIN/$FACE (build target utahgl_glx or the EGL face): every utahgl result reads no-dropin" >&2
   UTAHGL=no-dropin
-elif command -v glxinfo >/dev/null; then
-  renderer=$(DISPLAY=":${DISPLAYS[0]}" LD_LIBRARY_PATH="$DROPIN" timeout 20 glxinfo -B 2>&1 |
-    grep -i 'renderer string' || true)
-  if ! grep -qi utahgl <<<"$renderer"; then
-    echo "LD_LIBRARY_PATH=$DROPIN glxinfo -B does not name utahgl: '$renderer'" >&2
-    exit 2
+else
+  info=(glxinfo -B) query='renderer string'
+  [ "$PLATFORM" = glx ] || info=(eglinfo) query='vendor'
+  if command -v "${info[0]}" >/dev/null; then
+    renderer=$(DISPLAY=":${DISPLAYS[0]}" LD_LIBRARY_PATH="$DROPIN" timeout 20 "${info[@]}" 2>&1 |
+      grep -i "$query" || true)
+    if ! grep -qi utahgl <<<"$renderer"; then
+      echo "LD_LIBRARY_PATH=$DROPIN ${info[*]} does not name utahgl: '$renderer'" >&2
+      exit 2
+    fi
   fi
 fi
 
@@ -163,9 +181,9 @@ fi
 run_one() {
   local driver=$1 display=$2 cmd=$3 log rc result="" start end line
   log="$OUT/logs/$driver/${cmd//[^A-Za-z0-9_.=-]/_}.txt"
-  local -a argv env=(DISPLAY=":$display" PIGLIT_PLATFORM=glx)
+  local -a argv env=(DISPLAY=":$display" PIGLIT_PLATFORM="$PLATFORM")
   read -ra argv <<<"$cmd"
-  [ "$driver" = utahgl ] && env+=(LD_LIBRARY_PATH="$DROPIN" UTAHGL_GL_VERSION_OVERRIDE="$GL_VERSION")
+  [ "$driver" = utahgl ] && env+=(LD_LIBRARY_PATH="$DROPIN")
   start=$EPOCHREALTIME
   rc=0
   env -u LD_LIBRARY_PATH -u LD_PRELOAD "${env[@]}" timeout -k 5 "$TIMEOUT" \
@@ -192,6 +210,7 @@ run_one() {
 JOBLIST=()
 for i in "${!TESTS[@]}"; do
   if [ "$UTAHGL" != ok ]; then JOBLIST+=("$i mesa")
+  elif [ "$MESA" != ok ]; then JOBLIST+=("$i utahgl")
   elif [ $((i % 2)) = 0 ]; then JOBLIST+=("$i mesa" "$i utahgl")
   else JOBLIST+=("$i utahgl" "$i mesa")
   fi
@@ -212,9 +231,10 @@ wait "${WPIDS[@]}"
 ELAPSED=$(($(date +%s) - T0))
 
 verdict() { # mesa utahgl listed: sets v
+  [ "$1" != not-run ] && [ "$2" != not-run ] || { v=not-compared; return; }
   case "$2" in
     crash*) v=CRASH ;;
-    timeout) v=TIMEOUT ;;
+    timeout) v=TIMEOUT; [ "$1" != timeout ] || v=skip-on-mesa ;;  # Mesa too: no evidence
     *) if [ "$1" != pass ]; then v=skip-on-mesa
        elif [ "$2" = pass ]; then v=pass; [ "$3" = 0 ] || v="UNEXPECTED PASS"
        else v="UNEXPECTED FAIL"; [ "$3" = 0 ] || v=expected-fail
@@ -222,7 +242,8 @@ verdict() { # mesa utahgl listed: sets v
   esac
 }
 
-declare -A COUNT=()
+declare -A COUNT=() REASON=()
+MESA_PASS=0 UTAHGL_PASS=0
 width=4
 for t in "${TESTS[@]}"; do [ ${#t} -le "$width" ] || width=${#t}; done
 row() { printf '%-*s  %-14s  %-14s  %s\n' "$width" "$@"; }
@@ -234,12 +255,16 @@ row() { printf '%-*s  %-14s  %-14s  %s\n' "$width" "$@"; }
 row test Mesa utahgl verdict
 for i in "${!TESTS[@]}"; do
   t=${TESTS[$i]}
-  read -r mesa msec <"$WORK/mesa.$i"
+  if [ "$MESA" = ok ]; then read -r mesa msec <"$WORK/mesa.$i"; else mesa=$MESA msec=0; fi
   if [ "$UTAHGL" = ok ]; then read -r utahgl usec <"$WORK/utahgl.$i"; else utahgl=$UTAHGL usec=0; fi
   listed=0 why=""
   if [ -n "${EXPECT[$t]+x}" ]; then listed=1 why=${EXPECT[$t]}; fi
   verdict "$mesa" "$utahgl" "$listed"
   COUNT[$v]=$((${COUNT[$v]:-0} + 1))
+  [ "$mesa" != pass ] || MESA_PASS=$((MESA_PASS + 1))
+  [ "$utahgl" != pass ] || UTAHGL_PASS=$((UTAHGL_PASS + 1))
+  # Expected failures by their reason: the last field of the line ("beyond GL 1.5", ...).
+  [ "$v" != expected-fail ] || REASON[${why##* | }]=$((${REASON[${why##* | }]:-0} + 1))
   row "$t" "$mesa" "$utahgl" "$v"
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$t" "$mesa" "$msec" "$utahgl" "$usec" "$v" "$why" >>"$OUT/results.tsv"
   echo "| \`$t\` | $mesa | $utahgl | $v | $why |" >>"$OUT/results.md"
@@ -249,9 +274,12 @@ bad=$((${COUNT[UNEXPECTED FAIL]:-0} + ${COUNT[UNEXPECTED PASS]:-0} + ${COUNT[CRA
 summary="piglit: ${#TESTS[@]} tests: ${COUNT[pass]:-0} pass, ${COUNT[expected-fail]:-0} expected fail, \
 ${COUNT[UNEXPECTED FAIL]:-0} unexpected fail, ${COUNT[UNEXPECTED PASS]:-0} unexpected pass, \
 ${COUNT[CRASH]:-0} crash, ${COUNT[TIMEOUT]:-0} timeout, ${COUNT[skip-on-mesa]:-0} skipped (Mesa does not pass); \
-${ELAPSED} s on $JOBS workers"
+${ELAPSED} s on $JOBS workers ($PLATFORM); Mesa passes $MESA_PASS, utahgl $UTAHGL_PASS"
+reasons=""
+for r in "${!REASON[@]}"; do reasons+="${reasons:+; }${REASON[$r]} $r"; done
+[ -z "$reasons" ] || summary+=$'\n'"expected failures by reason: $reasons"
 echo
 echo "$summary"
 echo "results: $OUT/results.md, logs: $OUT/logs/{mesa,utahgl}/"
 printf '\n%s\n' "$summary" >>"$OUT/results.md"
-[ "$bad" = 0 ]
+[ "$bad" = 0 ] || [ "$UTAHGL_ONLY" = 1 ]
