@@ -22,6 +22,7 @@ PACKAGES=(
   libglvnd-core-dev                   # glvnd/libglxabi.h: the GLX vendor libGLX_utahgl.so.0
   libgl-dev libopengl-dev             # glvnd's libGL, libGLX + libOpenGL: the vendor's test clients
   piglit mesa-utils                   # piglit's GL 1.x tests through the GLX drop-in (conformance/piglit); glxinfo
+  glew-utils                          # glewinfo, visualinfo: GLEW programs on the drop-in (dropin.glewinfo)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -21,6 +21,11 @@ file(GLOB UTAHGL_API_SOURCES CONFIGURE_DEPENDS api/*.cpp)
 set_source_files_properties(${UTAHGL_API_SOURCES}
   PROPERTIES COMPILE_OPTIONS -fno-optimize-sibling-calls)
 
+# GL_VERSION's vendor information is the project version (api/query.cpp): one definition,
+# on the one file, so a new version rebuilds only that.
+set_source_files_properties(api/query.cpp PROPERTIES
+  COMPILE_DEFINITIONS "UTAHGL_PROJECT_VERSION=\"${PROJECT_VERSION}\"")
+
 add_library(utahgl SHARED $<TARGET_OBJECTS:utahgl_objects>)
 add_library(utahgl::utahgl ALIAS utahgl)
 target_link_libraries(utahgl PRIVATE glm::glm Threads::Threads)

@@ -23,6 +23,10 @@ if(TARGET utahgl_egl_objects)  # the EGL face's configurations and error rules (
   target_link_libraries(utahgl_tests PRIVATE utahgl_egl_objects)
 endif()
 
+# api/version_test.cpp checks GL_VERSION against the project version.
+set_source_files_properties(api/version_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS "UTAHGL_PROJECT_VERSION=\"${PROJECT_VERSION}\"")
+
 gtest_discover_tests(utahgl_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)

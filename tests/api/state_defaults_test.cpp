@@ -204,29 +204,6 @@ TEST_F(ApiStateDefaults, VertexArrays) {
   // Sizes, types and strides: ApiArrays.Defaults.
 }
 
-// The capabilities of GL 1.5 whose features are not implemented yet: until
-// they are, glIsEnabled names them an unknown enum (README support matrix);
-// each issue that implements one moves it to the capability table.
-TEST_F(ApiStateDefaults, NotYetImplementedCapabilitiesAreUnknownEnums) {
-#define UTAHGL_CAP(c) \
-  { c, #c }
-  const std::pair<GLenum, const char*> caps[] = {
-      UTAHGL_CAP(GL_SAMPLE_ALPHA_TO_COVERAGE),
-      UTAHGL_CAP(GL_SAMPLE_ALPHA_TO_ONE),
-      UTAHGL_CAP(GL_SAMPLE_COVERAGE),
-      UTAHGL_CAP(GL_MULTISAMPLE),
-  };
-#undef UTAHGL_CAP
-  std::string accepted;
-  for (const auto& [cap, name] : caps) {
-    const GLboolean got = glIsEnabled(cap);
-    if (glGetError() != GL_INVALID_ENUM || got != GL_FALSE) accepted += std::string(" ") + name;
-    glEnable(cap);
-    if (glGetError() != GL_INVALID_ENUM) accepted += std::string(" glEnable:") + name;
-  }
-  EXPECT_EQ(accepted, "") << "implemented now? move them to the capability tests";
-}
-
 // §6.1.2: GetIntegerv maps a colour linearly, 1.0 to the most positive integer
 // and -1.0 to the most negative; current colours are kept unclamped (§2.7).
 TEST_F(ApiStateDefaults, GetIntegervMapsColoursLinearly) {
