@@ -21,6 +21,7 @@ target_link_libraries(utahgl_tests PRIVATE utahgl_objects utahgl_x11_objects uta
                                            Threads::Threads)
 if(TARGET utahgl_egl_objects)  # the EGL face's configurations and error rules (tests/platform)
   target_link_libraries(utahgl_tests PRIVATE utahgl_egl_objects)
+  set_source_files_properties(api/leniency_test.cpp PROPERTIES COMPILE_DEFINITIONS UTAHGL_TEST_EGL)
 endif()
 
 gtest_discover_tests(utahgl_tests

@@ -33,4 +33,8 @@ UTAHGL_LENIENCY(kScalarPointParameter, "§3.3",
     "glPointParameter{if} take no POINT_DISTANCE_ATTENUATION",
     "the coefficients (v, 0, 0)",
     "INVALID_ENUM")
+UTAHGL_LENIENCY(kEglRenderableType, "EGL 1.5 §3.4.1",
+    "eglChooseConfig matches every bit of EGL_RENDERABLE_TYPE and EGL_CONFORMANT (default EGL_OPENGL_ES_BIT), and utahgl's configurations render OpenGL only",
+    "only the EGL_OPENGL_BIT of the request counts, as every configuration of Mesa's has the OpenGL ES bits too (xscreensaver's hacks ask for EGL_OPENGL_ES_BIT, then bind OpenGL)",
+    "no configuration for a request with another API's bit, or none")
 // clang-format on

@@ -11,6 +11,11 @@
 
 #include "api/gl_test.h"
 
+#ifdef UTAHGL_TEST_EGL
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#endif
+
 namespace utahgl_test {
 namespace {
 
@@ -49,6 +54,7 @@ class Leniency : public GLTest, public ::testing::WithParamInterface<bool> {
   void CheckkScalarTexEnv();
   void CheckkScalarFog();
   void CheckkScalarPointParameter();
+  void CheckkEglRenderableType();
 };
 
 #define UTAHGL_LENIENCY(id, section, rule, lenient, strict) \
@@ -232,6 +238,37 @@ TEST(LeniencyTable, ReadmeListsEveryRow) {
   int listed = 0;
   for (size_t i = start; i < end; i = readme.find('\n', i) + 1) ++listed;
   EXPECT_EQ(listed, rows);
+}
+
+// EGL 1.5 §3.4.1 on the surfaceless platform: a request with EGL_OPENGL_ES_BIT
+// (and the default, the same bit) finds utahgl's OpenGL configurations only by default.
+void Leniency::CheckkEglRenderableType() {
+#ifdef UTAHGL_TEST_EGL
+  const EGLDisplay dpy =
+      eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  ASSERT_TRUE(eglInitialize(dpy, nullptr, nullptr));
+  for (const std::vector<EGLint>& request :
+       {std::vector<EGLint>{EGL_RENDERABLE_TYPE, EGL_OPENGL_ES_BIT, EGL_SURFACE_TYPE,
+                            EGL_PBUFFER_BIT, EGL_NONE},
+        std::vector<EGLint>{EGL_CONFORMANT, EGL_OPENGL_ES2_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+                            EGL_NONE},
+        std::vector<EGLint>{EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE}}) {
+    EGLint n = -1;
+    ASSERT_TRUE(eglChooseConfig(dpy, request.data(), nullptr, 0, &n));
+    if (Strict())
+      EXPECT_EQ(n, 0) << request[0];
+    else
+      EXPECT_GT(n, 0) << request[0];
+  }
+  const EGLint gl[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+                       EGL_NONE};
+  EGLint n = 0;
+  ASSERT_TRUE(eglChooseConfig(dpy, gl, nullptr, 0, &n));
+  EXPECT_GT(n, 0);  // OpenGL requests match in both modes
+  eglTerminate(dpy);
+#else
+  GTEST_SKIP() << "built without the EGL face";
+#endif
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "platform/egl/table.h"
 #include "platform/procs.h"
 #include "platform/x11/display.h"
+#include "state/leniency.h"
 
 namespace utahgl::egl {
 namespace {
@@ -134,10 +135,7 @@ std::recursive_mutex& lock() {
   return m;
 }
 
-bool strict() {
-  const char* s = std::getenv("UTAHGL_STRICT");
-  return s && std::string_view(s) == "1";
-}
+bool strict() { return strict_from_environment(); }
 
 EglDisplay* find_display(EGLDisplay dpy) {
   for (const auto& d : g_displays)

@@ -120,7 +120,8 @@ void release_current();
 // What terminate leaves of a display's objects: those current to a thread.
 void drop_objects(EglDisplay& d);
 
-// UTAHGL_STRICT=1: the spec's error where Mesa is lenient.
+// UTAHGL_STRICT=1: the spec's rule where Mesa is lenient (state/leniencies.inc:
+// kEglRenderableType), read at each eglChooseConfig.
 bool strict();
 
 }  // namespace utahgl::egl
