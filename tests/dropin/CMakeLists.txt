@@ -16,3 +16,10 @@ foreach(_client glxinfo glxgears)
                    $<TARGET_FILE_DIR:utahgl_glx>)
   set_tests_properties(dropin.${_client} PROPERTIES LABELS dropin TIMEOUT 60 SKIP_RETURN_CODE 77)
 endforeach()
+
+# dropin.debug-errors: UTAHGL_DEBUG_ERRORS=1 names the command of each error (README).
+add_executable(dropin-debug-errors debug_errors.c)
+target_include_directories(dropin-debug-errors BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(dropin-debug-errors PRIVATE utahgl)
+add_test(NAME dropin.debug-errors COMMAND dropin-debug-errors)
+set_tests_properties(dropin.debug-errors PROPERTIES LABELS dropin TIMEOUT 30)
