@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "framebuffer/draw_buffer.h"
@@ -51,6 +52,32 @@ void store_groups(TextureImage& im, int dims, const PixelGroups& g, int x, int y
       for (int c = 0; c < g.width; ++c) out[c] = color_texel(im.base_format, g.color[first + c]);
     }
   }
+}
+
+// The common image exactly, fast: RGBA / UNSIGNED_BYTE groups from client
+// memory into an RGBA image with no colour transfer. Each texel is then its
+// group's four bytes (R in the lowest, state/texture.h), so rows are copied
+// whole; what unpacking, the identity transfer and color_texel would make of
+// them is the same. False, storing nothing, for any other image.
+bool store_rgba8_rows(const PixelState& pixel, TextureImage& im, int dims, const ImageSource& src,
+                      int x, int y, int z) {
+  if constexpr (std::endian::native != std::endian::little) return false;
+  if (src.captured || src.format != GL_RGBA || src.type != GL_UNSIGNED_BYTE ||
+      im.base_format != GL_RGBA || !color_transfer_is_identity(pixel))
+    return false;
+  const ImageLayout layout = image_layout(src.store, src.width, src.format, src.type);
+  const TexelGrid grid = texel_grid(im, dims);
+  const auto* bytes = static_cast<const uint8_t*>(src.data);
+  for (int k = 0; k < src.depth; ++k) {
+    const uint8_t* image = bytes;
+    if (src.three_d)
+      image += (static_cast<ptrdiff_t>(src.store.skip_images) + k) * src.image_stride();
+    for (int j = 0; j < src.height; ++j) {
+      std::memcpy(im.texels.data() + grid.index(x, y + j, z + k), image + layout.offset(0, j),
+                  static_cast<size_t>(src.width) * 4);
+    }
+  }
+  return true;
 }
 
 // Rows [r0, r1) of what a display list captured.
@@ -126,6 +153,7 @@ ImageSource captured_source(const PixelGroups* image, GLsizei width, GLsizei hei
 void fill(const PixelState& pixel, TextureImage& im, int dims, const ImageSource& src, int x, int y,
           int z) {
   if (src.empty() || src.width <= 0) return;
+  if (store_rgba8_rows(pixel, im, dims, src, x, y, z)) return;
   const int total = src.total_rows();
   for (int r0 = 0; r0 < total;) {
     const int image_end = (r0 / src.height + 1) * src.height;
