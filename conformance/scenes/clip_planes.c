@@ -103,15 +103,17 @@ static void draw_plane_under_modelview(void) {
   shape_torus(1.0f, 0.5f, 36, 14, 0);
   glPopMatrix();
   glDisable(GL_LIGHTING);
-  /* An unlit smooth quad behind, clipped by the same plane. */
+  /* An unlit smooth quad behind, clipped by the same plane. Its colours are
+   * affine (v0 + v2 = v1 + v3), so either diagonal interpolates them alike:
+   * Mesa's draw pipeline re-splits a clipped quad, utahgl keeps its split. */
   glBegin(GL_QUADS);
-  glColor3f(1.0f, 0.2f, 0.2f);
-  glVertex3f(-3.0f, -2.0f, -8.0f);
-  glColor3f(0.2f, 1.0f, 0.2f);
-  glVertex3f(3.0f, -2.0f, -8.0f);
   glColor3f(0.2f, 0.2f, 1.0f);
-  glVertex3f(3.0f, 2.0f, -8.0f);
+  glVertex3f(-3.0f, -2.0f, -8.0f);
+  glColor3f(1.0f, 0.2f, 0.6f);
+  glVertex3f(3.0f, -2.0f, -8.0f);
   glColor3f(1.0f, 1.0f, 0.2f);
+  glVertex3f(3.0f, 2.0f, -8.0f);
+  glColor3f(0.2f, 1.0f, 0.6f);
   glVertex3f(-3.0f, 2.0f, -8.0f);
   glEnd();
 }
