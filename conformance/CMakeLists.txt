@@ -136,3 +136,4 @@ if(TARGET utahgl)
 endif()
 
 add_subdirectory(piglit) # piglit.glx: piglit's GL 1.x tests through the GLX drop-in
+add_subdirectory(replay) # replay.*, hacks-live.*: apitrace replays and the hacks live
