@@ -20,6 +20,7 @@ PACKAGES=(
   xvfb x11-apps netpbm                # windowed tests: X server, xwd screenshots, xwdtopnm
   x11-utils                           # xwininfo: finding the demo windows (demos/demos.sh)
   piglit mesa-utils                   # piglit's GL 1.x tests through the GLX drop-in (conformance/piglit); glxinfo
+  apitrace xscreensaver-gl xscreensaver-gl-extra xscreensaver-data xdotool # replays, hacks live (conformance/replay)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

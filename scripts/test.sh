@@ -13,4 +13,5 @@ if [ "${1:-}" = "--sanitize" ]; then
 fi
 cmake -S . -B "$dir" -G Ninja "${opts[@]}"
 cmake --build "$dir" -j"$(nproc)"
-ctest --test-dir "$dir" --output-on-failure -j"$(nproc)"
+# The long lists (label "full": replay-full, hacks-full) run on request: ctest -L replay-full.
+ctest --test-dir "$dir" --output-on-failure -j"$(nproc)" -LE '^full$'

@@ -39,14 +39,17 @@ foreach(_line IN LISTS _lines)
   list(GET _words 2 _group)
   list(GET _words 5 _kind)
   # The ci group in the default run; the others behind "full" (scripts/test.sh: -LE full).
+  # The ci group records 100 frames (at most 8 s) to stay fast; the full lists 300 (20 s).
+  set(_record --frames 300 --seconds 20)
   if(_group STREQUAL "ci")
+    set(_record --frames 100 --seconds 8)
     set(_replay_labels "conformance;replay")
     set(_live_labels "conformance;hacks")
   else()
     set(_replay_labels "conformance;replay-full;full")
     set(_live_labels "conformance;hacks-full;full")
   endif()
-  add_test(NAME replay.${_name} COMMAND ${_script} ${_args} replay ${_name})
+  add_test(NAME replay.${_name} COMMAND ${_script} ${_args} ${_record} replay ${_name})
   set_tests_properties(replay.${_name} PROPERTIES LABELS "${_replay_labels}" TIMEOUT 600
                                                   SKIP_RETURN_CODE 77)
   if(_kind STREQUAL "@hack" AND NOT _group STREQUAL "beyond")

@@ -11,7 +11,8 @@
 #   replay.sh [options] names GROUP   the names of the list in GROUP (ci, full, beyond; or all)
 #
 # options: --build DIR (default <repo>/build), --dropin DIR (default <build>/dropin), --list
-# FILE (default programs.txt here), --out DIR (default <build>/conformance/replay).
+# FILE (default programs.txt here), --out DIR (default <build>/conformance/replay), --frames N
+# and --seconds S (a recording stops after N frames or S seconds; default 300 and 20).
 #
 # Exit status: 0 when the result is what the list expects, 1 when not, 2 on an environment
 # error, 77 (ctest's SKIP_RETURN_CODE) for an EGL program while <dropin>/libEGL.so.1 is absent.
@@ -19,12 +20,16 @@ set -euo pipefail
 
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 BUILD="$HERE/../../build" DROPIN="" LIST="$HERE/programs.txt" OUT=""
+FRAMES=300            # a recording stops after FRAMES frames, cut to its first FRAMES frames
+RECORD_SECONDS=20     # or after RECORD_SECONDS
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) BUILD=$2; shift 2 ;;
     --dropin) DROPIN=$2; shift 2 ;;
     --list) LIST=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
+    --frames) FRAMES=$2; shift 2 ;;
+    --seconds) RECORD_SECONDS=$2; shift 2 ;;
     *) break ;;
   esac
 done
@@ -37,9 +42,7 @@ die() { echo "replay.sh: $*" >&2; exit 2; }
 
 # The record, the replays and the live runs, and the window sizes (small: utahgl is a CPU
 # renderer, and a replay draws a few hundred frames twice).
-FRAMES=300            # a trace is cut to its first FRAMES frames
 SNAPSHOTS=6           # frames compared, spread evenly over the cut trace
-RECORD_SECONDS=6      # recording time of a hack or glxgears
 LIVE_SECONDS=5
 REPLAY_GEOMETRY=320x240
 LIVE_GEOMETRY=640x480
@@ -76,6 +79,9 @@ read_entry() {  # NAME
 }
 
 is_hack() { [[ ${COMMAND[0]} == "$HACKS"/* ]]; }
+
+# The hacks find their helpers (xscreensaver-getimage) on the PATH, as xscreensaver runs them.
+export PATH="$HACKS:$PATH"
 
 # A hack's window: the geometry, no pause between frames.
 hack_args() {  # GEOMETRY
@@ -198,13 +204,14 @@ gl_extensions() {  # glxinfo output -> one extension a line
 # The recording runs on Mesa told to advertise what utahgl does: utahgl's GL_VERSION and, of
 # Mesa's extensions, only those utahgl has, so that a program takes the path it takes on
 # utahgl. Mesa keeps some it cannot disable (it warns; disabling them anyway breaks the
-# others): needs.py still checks every call and enum of the trace.
+# others): needs.py still checks every call and enum of the trace. REPLAY_GL_VERSION, when
+# set, is claimed instead of utahgl's version (to survey programs for a version to come).
 record_overrides() {
   local file="$TMP/mesa-overrides.txt"
   if [ ! -s "$file" ]; then
     local version disable
-    version=$("${utahgl_env[@]}" glxinfo -display "$DISPLAY" 2>/dev/null |
-      sed -nE 's/^OpenGL version string: ([0-9]+\.[0-9]+).*/\1/p')
+    version=${REPLAY_GL_VERSION:-$("${utahgl_env[@]}" glxinfo -display "$DISPLAY" 2>/dev/null |
+      sed -nE 's/^OpenGL version string: ([0-9]+\.[0-9]+).*/\1/p')}
     [ -n "$version" ] || die "no GL_VERSION from utahgl's libGL.so.1 in $DROPIN"
     disable=$("${mesa_env[@]}" glxinfo -display "$DISPLAY" -l 2>/dev/null | gl_extensions |
       grep -vxF -f "$(utahgl_extensions)" | sed 's/^/-/' | tr '\n' ' ')
@@ -249,16 +256,21 @@ record() {  # TRACE
   # shellcheck disable=SC2046  # hack_args is words
   # timeout: its own process group, to which it passes the TERM that ends the recording
   # (apitrace's wrapper would not pass it to the program).
-  "${mesa_env[@]}" "${overrides[@]}" timeout -k 5 120 apitrace trace --api "$api" -o "$TMP/full.trace" "${COMMAND[@]}" \
-    $(hack_args "$REPLAY_GEOMETRY") </dev/null >"${1%/*}/record.log" 2>&1 &
+  # In TMP: programs that start others (the hacks' image grabber) trace them to the cwd.
+  (cd "$TMP" && exec "${mesa_env[@]}" "${overrides[@]}" LD_PRELOAD="$SWAPCOUNT" \
+    REPLAY_SWAPS="$TMP/record-swaps" timeout -k 5 120 apitrace trace --api "$api" -o "$TMP/full.trace" "${COMMAND[@]}" \
+    $(hack_args "$REPLAY_GEOMETRY") </dev/null >"${1%/*}/record.log" 2>&1) &
   local pid=$!
   if [ "$KEYS" != - ]; then
     drive_window "$pid"
-    kill -TERM "$pid" 2>/dev/null || true
   else
-    for _ in $(seq $((RECORD_SECONDS * 10))); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-    kill -TERM "$pid" 2>/dev/null || true
+    for _ in $(seq $((RECORD_SECONDS * 10))); do
+      kill -0 "$pid" 2>/dev/null || break
+      [ "$(swaps_in "$TMP/record-swaps")" -gt "$FRAMES" ] && break
+      sleep 0.1
+    done
   fi
+  kill -TERM "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
   [ -s "$TMP/full.trace" ] || { tail -5 "${1%/*}/record.log"; return 1; }
   apitrace trim --frames="0-$((FRAMES - 1))" -o "$1" "$TMP/full.trace" >/dev/null 2>&1
@@ -282,6 +294,14 @@ snapshot_calls() {  # DUMP
     }'
 }
 
+swaps_in() {  # the swap counter's file: its count (0 before the first)
+  if [ -s "$1" ]; then od -An -t d8 -N 8 "$1" | tr -d ' '; else echo 0; fi
+}
+
+frames_in() {  # CALLS
+  awk '$2 ~ /SwapBuffers$/ {n += $1} END {print n + 0}' "$1"
+}
+
 # The GL errors glretrace saw, one "call name: error" a line, without the call numbers' noise.
 gl_errors() {  # LOG
   grep -E 'glGetError\(' "$1" | sed -E 's/^[0-9]+: //' | sort | uniq -c | sort -rn || true
@@ -296,6 +316,7 @@ retrace() {  # WHO(mesa|utahgl) TRACE CALLS DIR
 }
 
 cmd_replay() {
+  [ -e "$SWAPCOUNT" ] || die "$SWAPCOUNT not built (cmake --build <build> --target replay-swapcount)"
   [ -x "$COMPARE" ] || die "$COMPARE not built (cmake --build <build> --target demo-compare)"
   local dir="$OUT/traces/$NAME" trace
   rm -rf "$dir"
@@ -310,8 +331,11 @@ cmd_replay() {
   apitrace dump --color=never "$trace" >"$dir/dump.txt"
   local needs calls
   needs=$("$HERE/needs.py" "$dir/dump.txt" "$(utahgl_extensions)" || true)
+  # What the trace calls, kept (the dump itself is large).
+  sed -nE 's/^[0-9]+ ([A-Za-z0-9_]+)\(.*/\1/p' "$dir/dump.txt" | sort | uniq -c | sort -rn >"$dir/calls.txt"
   if [ -n "$needs" ]; then
     echo "$needs" >"$dir/needs.txt"
+    rm -f "$dir/dump.txt"
     local summary
     summary=$(awk '{print $3}' <<<"$needs" | sort | uniq -c | sort -rn | awk '{printf "%s%s (%s)", (NR > 1 ? ", " : ""), $2, $1}')
     echo "$NAME needs more than utahgl advertises:"
@@ -320,8 +344,9 @@ cmd_replay() {
     judge beyond
     return
   fi
-  need_egl_dropin replay "recorded on Mesa: needs only what utahgl advertises"
   calls=$(snapshot_calls "$dir/dump.txt")
+  rm -f "$dir/dump.txt"
+  need_egl_dropin replay "recorded on Mesa ($(frames_in "$dir/calls.txt") frames): needs only what utahgl advertises"
   if [ -z "$calls" ]; then
     write_row replay "| $NAME | $API | 0 | - | - | FAIL: the trace has no frame | |"
     judge fail
@@ -361,7 +386,8 @@ cmd_replay() {
     result=differs verdict="differs in $failed of $frames frames"
   fi
   [ "$EXPECT" = differs ] && [ "$result" = differs ] && verdict="$verdict (documented)"
-  echo "$NAME: $frames frames, worst within 2 $worst%, max $max: $verdict ${notes:+($notes)}"
+  notes="$(frames_in "$dir/calls.txt") frames traced${notes:+; $notes}"
+  echo "$NAME: $frames frames, worst within 2 $worst%, max $max: $verdict ($notes)"
   write_row replay "| $NAME | $API | $frames | $worst% | $max | $verdict | ${notes//|//} |"
   judge "$result"
 }
@@ -375,8 +401,8 @@ live_run() {  # WHO(mesa|utahgl) LOG
   local swaps="$TMP/swaps-$1"
   local -n prefix="${1}_env"
   # shellcheck disable=SC2046
-  "${prefix[@]}" LD_PRELOAD="$SWAPCOUNT" REPLAY_SWAPS="$swaps" timeout -k 2 60 "${COMMAND[@]}" \
-    $(hack_args "$LIVE_GEOMETRY") </dev/null >"$2" 2>&1 &
+  (cd "$TMP" && exec "${prefix[@]}" LD_PRELOAD="$SWAPCOUNT" REPLAY_SWAPS="$swaps" timeout -k 2 60 \
+    "${COMMAND[@]}" $(hack_args "$LIVE_GEOMETRY") </dev/null >"$2" 2>&1) &
   local pid=$! id=""
   id=$(wait_window "$pid") || true
   sleep "$((LIVE_SECONDS - 1))"
@@ -398,7 +424,7 @@ live_run() {  # WHO(mesa|utahgl) LOG
   fi
   [ -n "$id" ] || status="$status,no-window"
   local count=0 first=0 last=0
-  if [ -s "$swaps" ]; then read -r count first last < <(od -An -t d8 -v "$swaps" | tr -s ' \n' ' '); fi
+  if [ -s "$swaps" ]; then read -r count first last <<<"$(od -An -t d8 -v "$swaps" | tr -s ' \n' ' ')"; fi
   local fps=0 recent=0
   [ "$count" -gt 1 ] && fps=$(awk -v c="$count" -v a="$first" -v b="$last" 'BEGIN {printf "%.1f", (c - 1) / ((b - a) / 1e9)}')
   [ "$count" -gt 0 ] && [ $((now - last)) -lt 1500000000 ] && recent=1
