@@ -2,7 +2,7 @@
 file(GLOB_RECURSE UTAHGL_SOURCES CONFIGURE_DEPENDS
      api/*.cpp state/*.cpp geometry/*.cpp raster/*.cpp fragment/*.cpp
      framebuffer/*.cpp platform/*.cpp)
-list(FILTER UTAHGL_SOURCES EXCLUDE REGEX "/platform/glx/")
+list(FILTER UTAHGL_SOURCES EXCLUDE REGEX "/platform/(glx|x11|egl)/")  # the X faces, below
 
 # The objects are shared by the library and by the unit tests, which reach
 # internal functions the export map hides.
@@ -41,13 +41,20 @@ add_custom_command(TARGET utahgl POST_BUILD
 # OSMesa one), so unmodified X11 programs render on utahgl with
 # LD_LIBRARY_PATH=<build>/dropin. Only this library talks to X.
 find_package(X11 REQUIRED)  # libx11-dev, libxext-dev (MIT-SHM), x11proto-dev (GLX codes)
+# platform/x11: the presentation path and configurations GLX and EGL share.
+file(GLOB UTAHGL_X11_SOURCES CONFIGURE_DEPENDS platform/x11/*.cpp)
+add_library(utahgl_x11_objects OBJECT ${UTAHGL_X11_SOURCES})  # also in the unit tests
+set_target_properties(utahgl_x11_objects PROPERTIES
+  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(utahgl_x11_objects PUBLIC utahgl_objects X11::X11 X11::Xext)
 file(GLOB UTAHGL_GLX_SOURCES CONFIGURE_DEPENDS platform/glx/*.cpp)
 add_library(utahgl_glx_objects OBJECT ${UTAHGL_GLX_SOURCES})  # also in the unit tests
 set_target_properties(utahgl_glx_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_definitions(utahgl_glx_objects PUBLIC GLX_GLXEXT_PROTOTYPES)
-target_link_libraries(utahgl_glx_objects PUBLIC utahgl_objects X11::X11 X11::Xext)
+target_link_libraries(utahgl_glx_objects PUBLIC utahgl_x11_objects)
 add_library(utahgl_glx SHARED $<TARGET_OBJECTS:utahgl_objects>
+                              $<TARGET_OBJECTS:utahgl_x11_objects>
                               $<TARGET_OBJECTS:utahgl_glx_objects>)
 target_link_libraries(utahgl_glx PRIVATE glm::glm Threads::Threads X11::X11 X11::Xext)
 set_target_properties(utahgl_glx PROPERTIES
@@ -57,3 +64,5 @@ set_target_properties(utahgl_glx PROPERTIES
 target_link_options(utahgl_glx PRIVATE
   -Wl,--version-script=${PROJECT_SOURCE_DIR}/CMakeLists.d/exports-glx.map -Wl,--no-undefined)
 add_dependencies(utahgl utahgl_glx)
+
+include(platform/egl/egl.cmake)  # the EGL face: in libGL.so.1, dropin/libEGL.so.1, glvnd/
