@@ -130,6 +130,8 @@ wait_window() {  # PID -> window id, or fails
 # Command prefixes (env, which execs the program: a background one's $! is the program's).
 mesa_env=(env LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe)
 utahgl_env=(env LD_LIBRARY_PATH="$DROPIN")
+# REPLAY_GL_VERSION (below) is claimed by utahgl too, through its version override.
+[ -z "${REPLAY_GL_VERSION:-}" ] || utahgl_env+=(UTAHGL_GL_VERSION_OVERRIDE="$REPLAY_GL_VERSION")
 
 need_egl_dropin() {
   if [ "$API" = egl ] && [ ! -e "$DROPIN/libEGL.so.1" ]; then
@@ -205,7 +207,8 @@ gl_extensions() {  # glxinfo output -> one extension a line
 # Mesa's extensions, only those utahgl has, so that a program takes the path it takes on
 # utahgl. Mesa keeps some it cannot disable (it warns; disabling them anyway breaks the
 # others): needs.py still checks every call and enum of the trace. REPLAY_GL_VERSION, when
-# set, is claimed instead of utahgl's version (to survey programs for a version to come).
+# set, is claimed instead of utahgl's version, by Mesa and by utahgl (UTAHGL_GL_VERSION_OVERRIDE:
+# to run programs for a version to come).
 record_overrides() {
   local file="$TMP/mesa-overrides.txt"
   if [ ! -s "$file" ]; then
@@ -312,7 +315,11 @@ retrace() {  # WHO(mesa|utahgl) TRACE CALLS DIR
   [ "$API" = egl ] && tool=eglretrace
   mkdir -p "$4"
   local -n prefix="${1}_env"
-  "${prefix[@]}" timeout 300 "$tool" -s "$4/" -S "$3" "$2" >"$4.log" 2>&1
+  local preload=()
+  # eglretrace's snapshots look glX functions up in the global scope, where Mesa's libGL.so.1
+  # is; utahgl's is there only as a dependency of its libEGL.so.1, so it is preloaded.
+  [ "$1/$API" = utahgl/egl ] && preload=(LD_PRELOAD="$DROPIN/libGL.so.1")
+  "${prefix[@]}" "${preload[@]}" timeout 300 "$tool" -s "$4/" -S "$3" "$2" >"$4.log" 2>&1
 }
 
 cmd_replay() {
@@ -399,6 +406,7 @@ cmd_replay() {
 # "status fps colours recent" (recent: 1 when the last swap is within 1 s of the capture).
 live_run() {  # WHO(mesa|utahgl) LOG
   local swaps="$TMP/swaps-$1"
+  rm -f "$swaps"
   local -n prefix="${1}_env"
   # shellcheck disable=SC2046
   (cd "$TMP" && exec "${prefix[@]}" LD_PRELOAD="$SWAPCOUNT" REPLAY_SWAPS="$swaps" timeout -k 2 60 \

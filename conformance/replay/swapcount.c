@@ -2,13 +2,13 @@
 // glXSwapBuffers and eglSwapBuffers is counted, with the times of the first and the last, in
 // the file named by REPLAY_SWAPS (three 64-bit integers: swaps, first and last in ns of
 // CLOCK_MONOTONIC), mapped so that a program killed by a signal leaves its count behind.
-// Only the process that starts with REPLAY_SWAPS set counts (a fork shares its mapping).
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <fcntl.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <sys/mman.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -17,10 +17,13 @@ static int64_t *counts;  // swaps, first, last; NULL without REPLAY_SWAPS
 __attribute__((constructor)) static void open_counts(void) {
   const char *path = getenv("REPLAY_SWAPS");
   if (!path) return;
-  int fd = open(path, O_RDWR | O_CREAT | O_TRUNC, 0644);
-  unsetenv("REPLAY_SWAPS");  // the programs it starts (an image loader) are not counted
+  // Every process of the run maps the same file (the harness removes it before): the wrappers
+  // (timeout, apitrace) and the helpers a program starts map it too but never swap.
+  int fd = open(path, O_RDWR | O_CREAT, 0644);
   if (fd < 0) return;
-  if (ftruncate(fd, 3 * sizeof(int64_t)) == 0) {
+  struct stat st;
+  if (fstat(fd, &st) == 0 && (st.st_size >= (off_t)(3 * sizeof(int64_t)) ||
+                              ftruncate(fd, 3 * sizeof(int64_t)) == 0)) {
     void *map = mmap(NULL, 3 * sizeof(int64_t), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
     if (map != MAP_FAILED) counts = map;
   }
