@@ -157,10 +157,28 @@ table() {  # KIND TITLE HEADER
     echo
     echo "Written by conformance/replay/replay.sh on $(date -u '+%Y-%m-%d %H:%M UTC'); Mesa: $(mesa_version)."
     echo
+    summary "$1" "${rows[@]}"
+    echo
     echo "$3"
     sort "${rows[@]}"
   } >"$file.tmp"
   mv "$file.tmp" "$file"
+}
+
+# One line of counts over the rows: verdicts (replay) or passes and the fps ratios (live).
+summary() {  # KIND ROWS...
+  local kind=$1
+  shift
+  if [ "$kind" = replay ]; then
+    awk -F'|' '{v = $7; gsub(/^ +| +$/, "", v); sub(/[ :(].*/, "", v); n[v]++; t++}
+      END {printf "%d programs:", t; for (k in n) printf " %s %d,", k, n[k]; print ""}' "$@" | sed 's/,$//'
+  else
+    awk -F'|' '{v = $8; gsub(/^ +| +$/, "", v); sub(/[ :].*/, "", v); n[v]++; t++
+        r = $6 + 0; if (r > 0) {s += log(r); c++; ratio[c] = r}}
+      END {printf "%d hacks:", t; for (k in n) printf " %s %d,", k, n[k]
+        if (c) printf " utahgl/Mesa fps ratio: geometric mean %.2f over %d", exp(s / c), c
+        print ""}' "$@" | sed 's/,$//'
+  fi
 }
 
 mesa_version() {
@@ -417,7 +435,10 @@ live_run() {  # WHO(mesa|utahgl) LOG
   local colours=0
   if [ -n "$id" ] && kill -0 "$pid" 2>/dev/null; then
     xwd -id "$id" -silent 2>/dev/null | xwdtopnm 2>/dev/null >"$TMP/$1.ppm" || true
-    [ -s "$TMP/$1.ppm" ] && colours=$(ppmhist -noheader <"$TMP/$1.ppm" | wc -l)
+    if [ -s "$TMP/$1.ppm" ]; then
+      colours=$(ppmhist -noheader <"$TMP/$1.ppm" | wc -l)
+      pnmtopng <"$TMP/$1.ppm" >"${2%.log}.png" 2>/dev/null || true
+    fi
   fi
   sleep 1
   local status=running now
@@ -435,7 +456,12 @@ live_run() {  # WHO(mesa|utahgl) LOG
   if [ -s "$swaps" ]; then read -r count first last <<<"$(od -An -t d8 -v "$swaps" | tr -s ' \n' ' ')"; fi
   local fps=0 recent=0
   [ "$count" -gt 1 ] && fps=$(awk -v c="$count" -v a="$first" -v b="$last" 'BEGIN {printf "%.1f", (c - 1) / ((b - a) / 1e9)}')
-  [ "$count" -gt 0 ] && [ $((now - last)) -lt 1500000000 ] && recent=1
+  # No hang: a frame within the last 1.5 s, or within 3 frame times for a slow program.
+  if [ "$count" -gt 0 ]; then
+    local limit=1500000000
+    [ "$count" -gt 1 ] && limit=$((limit + 3 * (last - first) / (count - 1)))
+    [ $((now - last)) -lt "$limit" ] && recent=1
+  fi
   echo "$status $fps $colours $recent"
 }
 
@@ -450,8 +476,12 @@ cmd_live() {
   read -r u_status u_fps u_colours u_recent < <(live_run utahgl "$dir/$NAME-utahgl.log")
   local problems=()
   [ "$u_status" = running ] || problems+=("utahgl: $u_status: $(tail -c 300 "$dir/$NAME-utahgl.log" | tr '\n|' '  ')")
-  [ "$u_recent" = 1 ] || problems+=("utahgl: no frame in its last 1.5 s (a hang?)")
-  [ "$u_colours" -gt 1 ] || problems+=("utahgl: the window is one flat colour")
+  [ "$u_recent" = 1 ] || problems+=("utahgl: no frame in its last 1.5 s and 3 frame times (a hang?)")
+  if [ "$u_colours" -eq 0 ]; then
+    problems+=("utahgl: its window could not be captured")
+  elif [ "$u_colours" -eq 1 ]; then
+    problems+=("utahgl: the window is one flat colour")
+  fi
   if grep -qiE 'GL error|gl_error|utahgl: .*GL_INVALID|GL_OUT_OF_MEMORY' "$dir/$NAME-utahgl.log"; then
     problems+=("utahgl: GL error: $(grep -m1 -iE 'GL error|gl_error|GL_INVALID|GL_OUT_OF' "$dir/$NAME-utahgl.log" | tr '|' ' ')")
   fi
