@@ -474,6 +474,14 @@ cmd_live() {
   local m u
   read -r m_status m_fps m_colours _ < <(live_run mesa "$dir/$NAME-mesa.log")
   read -r u_status u_fps u_colours u_recent < <(live_run utahgl "$dir/$NAME-utahgl.log")
+  # The machine is shared and an X server can vanish under us (demos/demos.sh saw it too):
+  # then the run is redone once on a fresh one, never counted as the program's failure.
+  if grep -q "Can't open display" "$dir/$NAME-utahgl.log" || ! kill -0 "$XVFB_PID" 2>/dev/null; then
+    echo "$NAME: the X server went away; the utahgl run again on a fresh one"
+    kill "$XVFB_PID" 2>/dev/null || true
+    start_xvfb
+    read -r u_status u_fps u_colours u_recent < <(live_run utahgl "$dir/$NAME-utahgl.log")
+  fi
   local problems=()
   [ "$u_status" = running ] || problems+=("utahgl: $u_status: $(tail -c 300 "$dir/$NAME-utahgl.log" | tr '\n|' '  ')")
   [ "$u_recent" = 1 ] || problems+=("utahgl: no frame in its last 1.5 s and 3 frame times (a hang?)")
