@@ -10,7 +10,8 @@ list(FILTER UTAHGL_TEST_SOURCES EXCLUDE REGEX "/tests/alloc/")  # own operator n
 
 add_executable(utahgl_tests ${UTAHGL_TEST_SOURCES})
 target_include_directories(utahgl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(utahgl_tests PRIVATE utahgl_objects utahgl_glx_objects utahglu_objects
+target_link_libraries(utahgl_tests PRIVATE utahgl_objects utahgl_x11_objects utahgl_glx_objects
+                                           utahglu_objects
                                            GTest::gtest_main glm::glm Threads::Threads)
 
 gtest_discover_tests(utahgl_tests
