@@ -3,8 +3,8 @@
 # on utahgl's drop-in libraries, fixed frames compared by the conformance bar; hacks-live.*:
 # the hacks 5 s in a window on utahgl (README.md here). programs.txt lists them.
 #
-#   ctest -L replay          the ci group (part of the default run) and, with -L replay-full,
-#   ctest -L replay-full     every program of the list; -L hacks-full: every hack live
+#   ctest -L '^(replay|hacks)$'  the ci group, replays and live (part of the default run)
+#   ctest -L replay-full         every program of the list; -L hacks-full: every hack live
 #   cmake --build . --target replay-report     the tables in <build>/conformance/replay
 #
 # Only without sanitizers: the programs lack the runtime a sanitized libGL.so.1 needs.
