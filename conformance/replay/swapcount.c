@@ -22,8 +22,8 @@ __attribute__((constructor)) static void open_counts(void) {
   int fd = open(path, O_RDWR | O_CREAT, 0644);
   if (fd < 0) return;
   struct stat st;
-  if (fstat(fd, &st) == 0 && (st.st_size >= (off_t)(3 * sizeof(int64_t)) ||
-                              ftruncate(fd, 3 * sizeof(int64_t)) == 0)) {
+  if (fstat(fd, &st) == 0 &&
+      (st.st_size >= (off_t)(3 * sizeof(int64_t)) || ftruncate(fd, 3 * sizeof(int64_t)) == 0)) {
     void *map = mmap(NULL, 3 * sizeof(int64_t), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
     if (map != MAP_FAILED) counts = map;
   }
