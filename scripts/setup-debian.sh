@@ -23,6 +23,7 @@ PACKAGES=(
   libgl-dev libopengl-dev             # glvnd's libGL, libGLX + libOpenGL: the vendor's test clients
   piglit mesa-utils                   # piglit's GL 1.x tests through the GLX drop-in (conformance/piglit); glxinfo
   glew-utils                          # glewinfo, visualinfo: GLEW programs on the drop-in (dropin.glewinfo)
+  apitrace xscreensaver-gl xscreensaver-gl-extra xscreensaver-data xdotool # replays, hacks live (conformance/replay)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
