@@ -8,6 +8,7 @@
 #include "api/lists.h"
 #include "framebuffer/draw_buffer.h"
 #include "framebuffer/framebuffer.h"
+#include "framebuffer/multisample.h"
 #include "framebuffer/pixel_store.h"
 #include "framebuffer/pixel_transfer.h"
 #include "framebuffer/read_pixels.h"
@@ -186,6 +187,7 @@ void exec_copy_pixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei hei
   if (reject(ctx, missing, GL_INVALID_OPERATION)) return;
   if (geometry::divert_raster_command(ctx, GL_COPY_PIXEL_TOKEN)) return;  // §5.2-5.3
   if (!ctx.raster_position.valid || read == nullptr || width == 0 || height == 0) return;
+  resolve(ctx.read_framebuffer);  // §3.2.1: a multisample buffer's resolution
   const size_t pixels = static_cast<size_t>(read->width) * static_cast<size_t>(read->height);
   const ColorBuffer& color = read_color_buffer(ctx, *read);
   const bool readable = kind == GroupKind::kColor   ? color.origin != nullptr

@@ -92,6 +92,13 @@ struct GeneralOps {
   std::array<float, 4> blend_color{};
   bool logic_op = false;  // §4.1.10: overrides blending
   GLenum logic_op_mode = GL_COPY;
+  // §4.1.3, for a sample plane of a multisample buffer with MULTISAMPLE on:
+  // alpha to coverage keeps the fragments whose alpha exceeds coverage_ref
+  // (sample s of n: s / n, as llvmpipe), then alpha to one makes alpha 1.
+  bool sample_alpha = false;  // either of the two
+  bool alpha_to_coverage = false;
+  float coverage_ref = 0.0f;
+  bool alpha_to_one = false;
 };
 
 // Where fragments land and the state-dependent constants of their path.

@@ -93,6 +93,13 @@ U32x4 alpha_passes(GLenum func, F32x4 alpha, float ref) {
   }
 }
 
+// §4.1.3: alpha to coverage and alpha to one, for one sample plane.
+U32x4 sample_alpha(const GeneralOps& o, F32x4& alpha) {
+  const U32x4 keep = o.alpha_to_coverage ? mask_of(alpha > o.coverage_ref) : ~U32x4{};
+  if (o.alpha_to_one) alpha = F32x4{} + 1.0f;
+  return keep;
+}
+
 // A colour in [0, 1] to 8 bits, ties to even (as color_words).
 [[gnu::always_inline]] inline U32x4 to_unorm8(F32x4 v) {
   return reinterpret_cast<U32x4>(clamp01(v) * 255.0f + 12582912.0f) & 0xffu;
@@ -272,9 +279,10 @@ void shade_general(const Target& target, const Attributes& a, int x, int y, uint
       // survive (and computing it changes nothing), so the stencil and depth
       // tests go first and fragments they discard are never textured.
       Rgba color{};
-      if (t.ops.alpha_test) {
+      if (t.ops.alpha_test || t.ops.sample_alpha) {
         color = shade(s);
-        live &= alpha_passes(t.ops.alpha_func, color[3], t.ops.alpha_ref);
+        if (t.ops.sample_alpha) live &= sample_alpha(t.ops, color[3]);
+        if (t.ops.alpha_test) live &= alpha_passes(t.ops.alpha_func, color[3], t.ops.alpha_ref);
       }
       const F32x4 zw = a.pixels.depth ? pixel_lanes(a.pixels.depth, s) : z.at(row, half);
       live = t.stencil.buffer ? stencil_and_depth_lanes(t, zw, s, live)
@@ -282,7 +290,7 @@ void shade_general(const Target& target, const Attributes& a, int x, int y, uint
       const uint32_t survivors = bits_of(live);
       passed |= uint64_t{survivors} << (row * kBlockSize + half * kLanes);
       if (survivors == 0 || t.color_mask == 0) continue;
-      if (!t.ops.alpha_test) color = shade(s);
+      if (!t.ops.alpha_test && !t.ops.sample_alpha) color = shade(s);
       // §4.2.1: each buffer blends with (or logic-ops on) its own contents.
       write_color<kFormat>(t, t.color, color, s, live);
       if (t.second_color) write_color<kFormat>(t, t.second_color, color, s, live);
@@ -405,8 +413,8 @@ BlockFn general_path(ColorFormat format) { return kGeneralPaths[static_cast<int>
 BlockFn textured_path(ColorFormat format, const Target& t, const TextureOps& texture) {
   const GeneralOps& o = t.ops;
   if (t.second_color != nullptr || t.stencil.buffer != nullptr || o.color_sum || o.fog ||
-      o.alpha_test || o.blend || o.logic_op || texture.count != 1 || !texture.samplers[0].fast ||
-      texture.units[0].env == nullptr) {
+      o.alpha_test || o.sample_alpha || o.blend || o.logic_op || texture.count != 1 ||
+      !texture.samplers[0].fast || texture.units[0].env == nullptr) {
     return nullptr;
   }
   switch (texture.units[0].env->mode) {

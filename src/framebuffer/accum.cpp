@@ -5,6 +5,7 @@
 
 #include "framebuffer/draw_buffer.h"
 #include "framebuffer/framebuffer.h"
+#include "framebuffer/multisample.h"
 #include "framebuffer/pixel_format.h"
 #include "framebuffer/scissor_rect.h"
 #include "state/context.h"
@@ -63,6 +64,8 @@ void clear_accum(const Context& ctx, Framebuffer& fb, const ScissorRect& r) {
 }
 
 void accumulate(Context& ctx, GLenum op, float value) {
+  resolve(ctx.draw_framebuffer);
+  resolve(ctx.read_framebuffer);
   Framebuffer& fb = *ctx.draw_framebuffer;
   const Framebuffer* read = ctx.read_framebuffer ? ctx.read_framebuffer : &fb;
   const ScissorRect r = scissor_rect(ctx, fb);
@@ -92,6 +95,7 @@ void accumulate(Context& ctx, GLenum op, float value) {
         write_color(*colors.first, x, y, c, mask);
         if (colors.second) write_color(*colors.second, x, y, c, mask);
       });
+      broadcast_color(fb);  // §3.2.1: a multisample buffer's samples take the result
       return;
     }
     case GL_MULT:

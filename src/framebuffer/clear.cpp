@@ -7,6 +7,7 @@
 #include "framebuffer/accum.h"
 #include "framebuffer/draw_buffer.h"
 #include "framebuffer/framebuffer.h"
+#include "framebuffer/multisample.h"
 #include "framebuffer/pixel_format.h"
 #include "framebuffer/scissor_rect.h"
 #include "state/context.h"
@@ -91,6 +92,13 @@ void clear_stencil(const Context& ctx, Framebuffer& fb, const ScissorRect& r) {
 void clear(Context& ctx, GLbitfield mask) {
   Framebuffer* fb = ctx.draw_framebuffer;
   if (fb == nullptr) return;
+  // §4.2.3: a multisample buffer clears every sample; the accumulation buffer is the framebuffer's.
+  constexpr GLbitfield kSampleBuffers =
+      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT;
+  if (for_each_sample(ctx, ~0u, [&] { clear(ctx, mask & kSampleBuffers); })) {
+    mask &= ~kSampleBuffers;
+    if (mask == 0) return;
+  }
   const ScissorRect r = scissor_rect(ctx, *fb);
   if (r.empty()) return;
   if (mask & GL_COLOR_BUFFER_BIT) {

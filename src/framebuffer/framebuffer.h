@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace utahgl {
@@ -47,6 +48,8 @@ struct AccumBuffer {
 
 inline int accum_storage_bits(int requested) { return requested > 0 ? 16 : 0; }
 
+struct MultisampleBuffer;  // framebuffer/multisample.h
+
 struct Framebuffer {
   int width = 0;
   int height = 0;
@@ -62,6 +65,11 @@ struct Framebuffer {
   // §3.2.1: SAMPLES, the samples per pixel of the multisample buffer; 0 for a
   // single-sample framebuffer (SAMPLE_BUFFERS 0).
   int samples = 0;
+  // §3.2.1: with samples > 0, the sample planes that rendering writes; the
+  // colour, depth and stencil buffers above then hold their resolution
+  // (framebuffer/multisample.h), made when something reads them.
+  std::shared_ptr<MultisampleBuffer> multisample;
+  int sample_index = -1;  // a plane of a multisample buffer: its sample, else -1
 
   bool has_depth() const { return depth.bits > 0; }
   bool has_stencil() const { return stencil.bits > 0; }

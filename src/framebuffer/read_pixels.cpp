@@ -13,6 +13,7 @@
 
 #include "framebuffer/draw_buffer.h"
 #include "framebuffer/framebuffer.h"
+#include "framebuffer/multisample.h"
 #include "framebuffer/pixel_format.h"
 #include "framebuffer/pixel_store.h"
 #include "framebuffer/pixel_transfer.h"
@@ -324,6 +325,7 @@ void pack_depth_image(const float* depth, int width, int height, GLenum type,
 
 void read_pixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                  GLenum type, void* data) {
+  resolve(ctx.read_framebuffer);
   const Framebuffer* fb = ctx.read_framebuffer;
   if (fb == nullptr || data == nullptr) return;
   const bool depth = format == GL_DEPTH_COMPONENT, stencil = format == GL_STENCIL_INDEX;

@@ -7,6 +7,7 @@
 
 #include "framebuffer/draw_buffer.h"
 #include "framebuffer/framebuffer.h"
+#include "framebuffer/multisample.h"
 #include "framebuffer/pixel_format.h"
 #include "framebuffer/pixel_store.h"
 #include "framebuffer/pixel_transfer.h"
@@ -145,6 +146,7 @@ bool FramebufferSource::readable() const {
 
 FramebufferSource framebuffer_source(const Context& ctx, GLenum base) {
   FramebufferSource s;
+  resolve(ctx.read_framebuffer);
   s.fb = ctx.read_framebuffer;
   if (s.fb) s.color = &read_color_buffer(ctx, *s.fb);
   s.kind = base == GL_DEPTH_COMPONENT ? GroupKind::kDepth : GroupKind::kColor;

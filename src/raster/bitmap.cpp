@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "framebuffer/multisample.h"
 #include "geometry/feedback.h"
 #include "raster/attributes.h"
 #include "raster/draw_state.h"
@@ -82,7 +83,7 @@ void bitmap(Context& ctx, const Bitmap& b) {
   if (!r.valid) return;  // §3.7: ignored, and the raster position does not move
   // §5.2-5.3: in SELECT and FEEDBACK mode nothing is drawn, but the position moves.
   if (!geometry::divert_raster_command(ctx, GL_BITMAP_TOKEN) && b.image != nullptr && b.width > 0 &&
-      b.height > 0)
+      b.height > 0 && !for_each_sample(ctx, coverage_mask(ctx), [&] { draw(ctx, b); }))
     draw(ctx, b);
   r.position.x += b.xmove;
   r.position.y += b.ymove;

@@ -27,6 +27,8 @@ inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
           a.y1 < b.y1 ? a.y1 : b.y1};
 }
 
+struct MultisampleDraw;  // raster/multisample.h
+
 struct DrawState {
   fragment::Target target;
   fragment::BlockFn shade = nullptr;  // never called while bounds is empty
@@ -56,6 +58,9 @@ struct DrawState {
   // while there are any) and, bit u for unit u, whose planes primitives set.
   fragment::TextureOps texture;
   uint32_t texture_units = 0;
+  // §3.2.1: a multisampled framebuffer's draw, each sample plane's state;
+  // primitives go there instead (one branch per primitive), null otherwise.
+  const MultisampleDraw* multisample = nullptr;
 };
 
 }  // namespace utahgl::raster

@@ -9,6 +9,7 @@
 #include "raster/attributes.h"
 #include "raster/coverage.h"
 #include "raster/draw_state.h"
+#include "raster/multisample.h"
 #include "raster/smooth.h"
 
 namespace utahgl::raster {
@@ -223,6 +224,7 @@ bool in_range(const Vertex& v) {
 }  // namespace
 
 void line(const DrawState& ds, const Vertex& a, const Vertex& b) {
+  if (ds.multisample) return multisample_line(ds, a, b);
   if (ds.line_smooth) {
     smooth_line(ds, a, b);
     return;
@@ -257,6 +259,9 @@ void line(const DrawState& ds, const Vertex& a, const Vertex& b) {
   ds.line_stipple.counter += std::max<int64_t>(filter.past - filter.first, 0);
 }
 
-void reset_line_stipple(const DrawState& ds) { ds.line_stipple.counter = 0; }
+void reset_line_stipple(const DrawState& ds) {
+  if (ds.multisample) multisample_reset_line_stipple(ds);
+  ds.line_stipple.counter = 0;
+}
 
 }  // namespace utahgl::raster

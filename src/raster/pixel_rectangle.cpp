@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "framebuffer/framebuffer.h"
+#include "framebuffer/multisample.h"
 #include "raster/attributes.h"
 #include "raster/draw_state.h"
 
@@ -147,6 +148,8 @@ GroupRect visible_groups(const Context& ctx, GLsizei width, GLsizei height) {
 }
 
 void draw_pixels(Context& ctx, const PixelGroups& g) {
+  // §3.6.4: each sample plane in turn (a plane is single-sample: no recursion).
+  if (for_each_sample(ctx, coverage_mask(ctx), [&] { draw_pixels(ctx, g); })) return;
   Framebuffer* fb = ctx.draw_framebuffer;
   if (fb == nullptr || g.width <= 0 || g.height <= 0) return;
   const RasterPositionState& rp = ctx.raster_position;

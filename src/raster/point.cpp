@@ -6,6 +6,7 @@
 #include "raster/attributes.h"
 #include "raster/coverage.h"
 #include "raster/draw_state.h"
+#include "raster/multisample.h"
 #include "raster/smooth.h"
 
 namespace utahgl::raster {
@@ -29,6 +30,7 @@ int64_t first_pixel(int64_t p, int64_t width) {
 }  // namespace
 
 void point(const DrawState& ds, const Vertex& a) {
+  if (ds.multisample) return multisample_point(ds, a);
   if (ds.point_smooth) {
     smooth_point(ds, a);
     return;

@@ -6,8 +6,10 @@
 #include "fragment/textured.h"
 #include "framebuffer/draw_buffer.h"
 #include "framebuffer/framebuffer.h"
+#include "framebuffer/multisample.h"
 #include "framebuffer/pixel_format.h"
 #include "raster/draw_state.h"
+#include "raster/multisample.h"
 #include "state/context.h"
 
 namespace utahgl::raster {
@@ -102,6 +104,18 @@ void set_general_ops(const Context& ctx, fragment::Target* t, fragment::PathKey*
   key->general = o.fog || o.alpha_test || o.logic_op || o.blend;
 }
 
+// §4.1.3: a sample plane's alpha to coverage and alpha to one, while MULTISAMPLE is on.
+void set_sample_ops(const Context& ctx, int sample, fragment::Target* t, fragment::PathKey* key) {
+  const MultisampleState& m = ctx.multisample;
+  if (!m.multisample) return;
+  fragment::GeneralOps& o = t->ops;
+  o.alpha_to_coverage = m.sample_alpha_to_coverage;
+  o.coverage_ref = static_cast<float>(sample) / kMultisampleSamples;
+  o.alpha_to_one = m.sample_alpha_to_one;
+  o.sample_alpha = o.alpha_to_coverage || o.alpha_to_one;
+  key->general = key->general || o.sample_alpha;
+}
+
 // §3.8.15: the unit's enabled target of highest precedence (CUBE_MAP, 3D,
 // 2D, 1D), or -1 when texturing is disabled on it.
 int enabled_target(const TextureUnit& unit) {
@@ -182,6 +196,7 @@ DrawState build(Context& ctx) {
   set_stencil(ctx, *fb, &t, &key);
   set_polygon(ctx, *fb, &ds);
   set_general_ops(ctx, &t, &key);
+  if (fb->sample_index >= 0) set_sample_ops(ctx, fb->sample_index, &t, &key);
   set_texture_ops(ctx, &ds);
   // Two buffers or texturing: the general path (the specialised paths know
   // nothing of textures).
@@ -200,11 +215,15 @@ DrawState build(Context& ctx) {
 
 // Rebuilt on every call: it is a handful of loads and one table lookup,
 // cheaper than tracking which of the dirty bits geometry/ also consumes.
+// A multisampled draw framebuffer first prepares its sample planes (each
+// through this function: they are single-sample framebuffers).
 const DrawState& prepare(Context& ctx) {
+  const MultisampleDraw* samples = prepare_samples(ctx);
   thread_local DrawState ds;
   ds = build(ctx);
   // The copy's own TextureOps, which live as long as ds.
   ds.target.ops.texture = ds.texture.count > 0 ? &ds.texture : nullptr;
+  ds.multisample = samples;
   return ds;
 }
 

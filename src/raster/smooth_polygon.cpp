@@ -9,6 +9,7 @@
 #include "raster/attributes.h"
 #include "raster/coverage.h"
 #include "raster/draw_state.h"
+#include "raster/multisample.h"
 
 namespace utahgl::raster {
 namespace {
@@ -182,6 +183,7 @@ fragment::Attributes planes(const DrawState& ds, const Vertex* a, const Vertex* 
 
 void smooth_polygon(const DrawState& ds, const Vertex* v, int n, uint32_t boundary_edges,
                     const PolygonOutline* outline) {
+  if (ds.multisample) return multisample_polygon(ds, v, n, boundary_edges, outline);
   if (n < 3 || n > kMaxVertices) return;
   FixedPoint p[kMaxVertices];
   for (int k = 0; k < n; ++k) {

@@ -6,6 +6,7 @@
 #include "raster/attributes.h"
 #include "raster/coverage.h"
 #include "raster/draw_state.h"
+#include "raster/multisample.h"
 
 namespace utahgl::raster {
 
@@ -25,6 +26,7 @@ float polygon_offset(const DrawState& ds, unsigned mode, const Vertex& a, const 
 }
 
 void triangle(const DrawState& ds, const Vertex& a, const Vertex& b, const Vertex& c) {
+  if (ds.multisample) return multisample_triangle(ds, a, b, c);
   const Vertex* v[3] = {&a, &b, &c};
   FixedPoint p[3];
   for (int i = 0; i < 3; ++i) {
