@@ -9,7 +9,8 @@ endif()
 # The conformance scenes (plain C), drawn through GLX and through OSMesa; glu.c's need GLU.
 file(GLOB GLXTEST_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/conformance/scenes/*.c)
 add_executable(glx-client client.cpp scenes_test.cpp windows_test.cpp buffers_test.cpp
-                          bad_input_test.cpp xfont_test.cpp ${GLXTEST_SCENES})
+                          bad_input_test.cpp xfont_test.cpp multisample_configs_test.cpp
+                          ${GLXTEST_SCENES})
 target_include_directories(glx-client BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/include
                                                      ${PROJECT_SOURCE_DIR}/conformance/scenes)
 target_compile_definitions(glx-client PRIVATE GL_GLEXT_PROTOTYPES GLX_GLXEXT_PROTOTYPES)
@@ -30,6 +31,7 @@ glx_client_test(windows "Windows.*")
 glx_client_test(buffers "Buffers.*")
 glx_client_test(bad-input "BadInput.*:GetProcAddress.*")
 glx_client_test(xfont "Fonts/Xfont.*:Xfont*")
+glx_client_test(multisample-configs "MultisampleConfigs.*")
 
 # glXUseXFont against Mesa's: the same program on the system's libGL and on utahgl's.
 add_executable(glx-xfont-draw xfont_draw.c)
@@ -44,4 +46,18 @@ if(GLXTEST_SYSTEM_GL AND NOT UTAHGL_SANITIZE)
                                           $<TARGET_FILE:glx-xfont-draw>
                                           $<TARGET_FILE:glx-xfont-draw-mesa>)
   set_tests_properties(glx.xfont-vs-mesa PROPERTIES LABELS glx TIMEOUT 120)
+endif()
+
+# 4-sample windows against llvmpipe's: the same scenes on the system's libGL and on utahgl.
+add_executable(glx-multisample-draw multisample_draw.c)
+target_include_directories(glx-multisample-draw BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(glx-multisample-draw PRIVATE utahgl_glx X11::X11 m)
+if(GLXTEST_SYSTEM_GL AND NOT UTAHGL_SANITIZE)
+  add_executable(glx-multisample-draw-mesa multisample_draw.c)
+  target_include_directories(glx-multisample-draw-mesa BEFORE PRIVATE /usr/include)
+  target_link_libraries(glx-multisample-draw-mesa PRIVATE ${GLXTEST_SYSTEM_GL} X11::X11 m)
+  add_test(NAME glx.multisample-vs-mesa COMMAND ${GLXTEST_RUN} multisample-vs-mesa
+                                                $<TARGET_FILE:glx-multisample-draw>
+                                                $<TARGET_FILE:glx-multisample-draw-mesa>)
+  set_tests_properties(glx.multisample-vs-mesa PROPERTIES LABELS glx TIMEOUT 120)
 endif()

@@ -48,7 +48,7 @@ TEST(BadInput, VisualsNotOffered) {
   if (vi) XFree(vi);
   int stencil[] = {GLX_RGBA, GLX_STENCIL_SIZE, 9, None};  // 8 bits is the most offered
   int color_index[] = {GLX_BUFFER_SIZE, 8, None};
-  int samples[] = {GLX_RGBA, GLX_SAMPLE_BUFFERS, 1, GLX_SAMPLES, 4, None};
+  int samples[] = {GLX_RGBA, GLX_SAMPLE_BUFFERS, 1, GLX_SAMPLES, 8, None};  // 4 is the most
   int accum[] = {GLX_RGBA, GLX_ACCUM_RED_SIZE, 17, None};  // 16 bits is the most offered
   int stereo[] = {GLX_RGBA, GLX_STEREO, None};
   for (int* attribs : {stencil, color_index, samples, accum, stereo})
@@ -68,7 +68,7 @@ TEST(BadInput, ConfigsNotOffered) {
   if (configs) XFree(configs);
   const int stencil[] = {GLX_STENCIL_SIZE, 9, None};
   const int color_index[] = {GLX_RENDER_TYPE, GLX_COLOR_INDEX_BIT, None};
-  const int samples[] = {GLX_SAMPLE_BUFFERS, 1, GLX_SAMPLES, 4, None};
+  const int samples[] = {GLX_SAMPLE_BUFFERS, 1, GLX_SAMPLES, 8, None};  // 4 is the most offered
   const int accum[] = {GLX_ACCUM_RED_SIZE, 17, None};
   for (const int* attribs : {stencil, color_index, samples, accum}) {
     n = -1;

@@ -23,5 +23,11 @@ case "$mode" in
     echo "mesa:   $("$mesa" "$work/mesa.ppm")"
     python3 "$here/compare_ppm.py" "$work/mesa.ppm" "$work/utahgl.ppm"
     ;;
+  multisample-vs-mesa)
+    utahgl="$1"; mesa="$2"
+    echo "utahgl: $("$utahgl" "$work/utahgl.ppm")"
+    echo "mesa:   $("$mesa" "$work/mesa.ppm")"
+    python3 "$here/compare_multisample.py" "$work/mesa.ppm" "$work/utahgl.ppm"
+    ;;
   *) echo "unknown mode $mode"; exit 2 ;;
 esac

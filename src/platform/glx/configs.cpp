@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <map>
 
+#include "framebuffer/multisample.h"
 #include "state/limits.h"
 
 namespace utahgl::glx {
@@ -18,19 +19,36 @@ constexpr int kAccumBits = 16;  // framebuffer/AccumBuffer's signed 16 bits per 
 
 // The kinds of buffers each visual carries: double or single, and depth 24
 // with stencil 8, depth 24 alone, or neither; then each of those again with
-// an accumulation buffer. Those come last and, as Mesa's llvmpipe lists
-// them, with GLX_SLOW_CONFIG: table 3.4 sorts them after the others.
+// an accumulation buffer. Those come after the others and, as Mesa's
+// llvmpipe lists them, with GLX_SLOW_CONFIG: table 3.4 sorts them after the
+// others. Last, as llvmpipe offers them, the kinds without accumulation with
+// a multisample buffer of kMultisampleSamples samples.
 struct Kind {
   bool double_buffer;
   int depth_size;
   int stencil_size;
   int accum_size;
+  int samples = 0;
 };
-constexpr Kind kKinds[] = {
-    {true, 24, 8, 0},          {true, 0, 0, 0},           {false, 24, 8, 0},
-    {false, 0, 0, 0},          {true, 24, 0, 0},          {false, 24, 0, 0},
-    {true, 24, 8, kAccumBits}, {true, 0, 0, kAccumBits},  {false, 24, 8, kAccumBits},
-    {false, 0, 0, kAccumBits}, {true, 24, 0, kAccumBits}, {false, 24, 0, kAccumBits}};
+constexpr int kSamples = kMultisampleSamples;
+constexpr Kind kKinds[] = {{true, 24, 8, 0},
+                           {true, 0, 0, 0},
+                           {false, 24, 8, 0},
+                           {false, 0, 0, 0},
+                           {true, 24, 0, 0},
+                           {false, 24, 0, 0},
+                           {true, 24, 8, kAccumBits},
+                           {true, 0, 0, kAccumBits},
+                           {false, 24, 8, kAccumBits},
+                           {false, 0, 0, kAccumBits},
+                           {true, 24, 0, kAccumBits},
+                           {false, 24, 0, kAccumBits},
+                           {true, 24, 8, 0, kSamples},
+                           {true, 0, 0, 0, kSamples},
+                           {false, 24, 8, 0, kSamples},
+                           {false, 0, 0, 0, kSamples},
+                           {true, 24, 0, 0, kSamples},
+                           {false, 24, 0, 0, kSamples}};
 
 int pixmap_bits_per_pixel(Display* dpy, int depth) {
   int n = 0, bpp = 0;
@@ -68,14 +86,14 @@ bool FBConfig::attribute(int attribute, int& value) const {
     case GLX_LEVEL:
     case GLX_STEREO:
     case GLX_AUX_BUFFERS:
-    case GLX_SAMPLE_BUFFERS:
-    case GLX_SAMPLES:
     case GLX_TRANSPARENT_INDEX_VALUE:
     case GLX_TRANSPARENT_RED_VALUE:
     case GLX_TRANSPARENT_GREEN_VALUE:
     case GLX_TRANSPARENT_BLUE_VALUE:
     case GLX_TRANSPARENT_ALPHA_VALUE: value = 0; return true;
     case GLX_DOUBLEBUFFER: value = double_buffer ? True : False; return true;
+    case GLX_SAMPLE_BUFFERS: value = samples > 0 ? 1 : 0; return true;
+    case GLX_SAMPLES: value = samples; return true;
     case GLX_RED_SIZE:
     case GLX_GREEN_SIZE:
     case GLX_BLUE_SIZE: value = kChannelBits; return true;
@@ -132,6 +150,7 @@ std::vector<FBConfig> make_configs(Display* dpy, int screen, int first_id) {
     c.depth_size = k.depth_size;
     c.stencil_size = k.stencil_size;
     c.accum_size = k.accum_size;
+    c.samples = k.samples;
     c.alpha_size = alpha_size;
     out.push_back(c);
   };
@@ -233,9 +252,10 @@ int requested_sum(const FBConfig& config, const Request& r, std::initializer_lis
 // requested colour bits (2: a component asked as 0 or GLX_DONT_CARE is not
 // counted), the smaller GLX_BUFFER_SIZE (3: without alpha before with it
 // when alpha is not asked for), single-buffered before double-buffered (4),
-// more depth (6), less stencil (7), more requested accumulation bits (8),
-// then the smaller ID. Auxiliary buffers (5) and the visual type (9) are
-// equal in every configuration offered.
+// fewer sample buffers, then fewer samples (GLX 1.4's rules after 5), more
+// depth (6), less stencil (7), more requested accumulation bits (8), then the
+// smaller ID. Auxiliary buffers (5) and the visual type (9) are equal in
+// every configuration offered.
 auto sort_key(const FBConfig& c, const Request& r) {
   int caveat = GLX_NONE;
   c.attribute(GLX_CONFIG_CAVEAT, caveat);
@@ -245,8 +265,8 @@ auto sort_key(const FBConfig& c, const Request& r) {
       c, r, {GLX_ACCUM_RED_SIZE, GLX_ACCUM_GREEN_SIZE, GLX_ACCUM_BLUE_SIZE, GLX_ACCUM_ALPHA_SIZE});
   int buffer_size = 0;
   c.attribute(GLX_BUFFER_SIZE, buffer_size);
-  return std::tuple(caveat != GLX_NONE, -color, buffer_size, c.double_buffer, -c.depth_size,
-                    c.stencil_size, -accum, c.id);
+  return std::tuple(caveat != GLX_NONE, -color, buffer_size, c.double_buffer, c.samples > 0,
+                    c.samples, -c.depth_size, c.stencil_size, -accum, c.id);
 }
 
 }  // namespace
@@ -316,13 +336,14 @@ bool satisfies(const FBConfig& c, const Request& r) {
 }
 
 // §3.4: an alpha, depth or accumulation request of zero prefers the smallest
-// (none), otherwise the largest; stencil prefers the smallest that satisfies.
+// (none), otherwise the largest; stencil prefers the smallest that satisfies,
+// and so do GLX_SAMPLE_BUFFERS and GLX_SAMPLES (GLX_ARB_multisample).
 auto visual_key(const FBConfig& c, const Request& r) {
   const auto want = [&](int a) { return r.contains(a) ? r.at(a) : 0; };
   const int alpha = want(GLX_ALPHA_SIZE) == 0 ? c.alpha_size : -c.alpha_size;
   const int depth = want(GLX_DEPTH_SIZE) == 0 ? c.depth_size : -c.depth_size;
   const int accum = want(GLX_ACCUM_RED_SIZE) == 0 ? c.accum_size : -c.accum_size;
-  return std::tuple(alpha, depth, c.stencil_size, accum, c.id);
+  return std::tuple(alpha, depth, c.stencil_size, accum, c.samples, c.id);
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // The framebuffer configurations utahgl's GLX offers (GLX 1.4 §3.3.3): RGBA8
 // on every 24-bit TrueColor visual with 8-bit channels, single or double
 // buffered, with a 24-bit depth and 8-bit stencil buffer, depth only, or
-// neither, each with or without an accumulation buffer; and all of them again
-// without alpha (RGB8) on the visuals laid out as BGRA.
+// neither, each with or without an accumulation buffer; those without one
+// again with a 4-sample multisample buffer (GLX_ARB_multisample); and all of
+// them again without alpha (RGB8) on the visuals laid out as BGRA.
 #pragma once
 
 #include <X11/Xlib.h>
@@ -25,6 +26,7 @@ struct FBConfig {
   int depth_size = 0;
   int stencil_size = 0;
   int accum_size = 0;  // per component
+  int samples = 0;  // GLX_SAMPLES (GLX_SAMPLE_BUFFERS is 1 when > 0): §3.2.1's multisample buffer
 
   // Table 3.1's value of `attribute`; false for attributes GLX does not define.
   bool attribute(int attribute, int& value) const;

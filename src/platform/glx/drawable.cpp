@@ -9,6 +9,7 @@
 #include <new>
 
 #include "framebuffer/draw_buffer.h"
+#include "framebuffer/multisample.h"
 #include "platform/glx/display.h"
 #include "state/limits.h"
 
@@ -83,6 +84,7 @@ bool GlxDrawable::shows_on_flush(GLenum draw_buffer) const {
 
 void GlxDrawable::swap() {
   if (fb.back.origin == nullptr) return;
+  swap_samples(fb);  // multisample: the back resolved, its samples the front's too
   const ptrdiff_t row_bytes = -fb.color.row_stride;
   const size_t bytes = static_cast<size_t>(row_bytes) * static_cast<size_t>(fb.height);
   std::memcpy(fb.color.origin - (fb.height - 1) * row_bytes, back_pixels_.data(), bytes);
@@ -140,6 +142,7 @@ void GlxDrawable::drop_buffers() {
   fb.accum.data.clear();
   fb.width = fb.height = 0;
   fb.color.origin = fb.back.origin = nullptr;
+  allocate_samples(fb, 0);
 }
 
 bool GlxDrawable::allocate(int width, int height) {
@@ -159,6 +162,7 @@ bool GlxDrawable::allocate(int width, int height) {
     if (fb.has_stencil()) fb.stencil.data.assign(pixels, 0);
     fb.accum.bits = accum_storage_bits(config->accum_size);
     if (fb.has_accum()) fb.accum.data.assign(4 * pixels, 0);
+    allocate_samples(fb, config->samples);
   } catch (const std::bad_alloc&) {
     drop_buffers();
     return false;
@@ -182,6 +186,7 @@ bool GlxDrawable::geometry(int& width, int& height) {
 // image, and brings the errors of the requests before it to the quiet section.
 bool GlxDrawable::present() {
   if (gone || !dpy || kind == Kind::kPbuffer || !image_) return !gone;
+  resolve(&fb);  // multisample: the front shows its samples' average
   int width = 0, height = 0;
   bool alive = false;
   const bool quiet = quietly(dpy, [&] {
@@ -216,6 +221,7 @@ void GlxDrawable::pull() {
     XGetSubImage(dpy, xid, 0, 0, static_cast<unsigned>(fb.width), static_cast<unsigned>(fb.height),
                  AllPlanes, ZPixmap, image_, 0, 0);
   });
+  broadcast_color(fb);  // multisample: every sample takes the pixmap's pixels
 }
 
 std::shared_ptr<GlxDrawable> find_drawable(Display* dpy, XID xid) {

@@ -21,6 +21,7 @@ constexpr const char* kVendor = "utahgl";
 constexpr const char* kVersion = "1.4";
 constexpr const char* kExtensions =
     "GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address "
+    "GLX_ARB_multisample "
     "GLX_EXT_swap_control GLX_MESA_swap_control GLX_SGI_swap_control";
 
 const char* glx_string(int name) {
