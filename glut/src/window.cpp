@@ -34,6 +34,8 @@ void present(Window &w) {
   if (w.double_buffered()) {
     glFinish();
     w.front = w.pixels;
+  } else if (w.mode & GLUT_MULTISAMPLE) {
+    glFinish();  // the buffer shows the samples' resolution
   }
   toolkit().presenter->present(w);
 }
@@ -72,8 +74,15 @@ UTAHGLUT_EXPORT int glutCreateWindow(const char *title) {
   w->title = title ? title : "";
   w->x = t.init_x, w->y = t.init_y;
   w->mode = t.init_mode;
-  w->context =
-      OSMesaCreateContextExt(OSMESA_RGBA, (t.init_mode & GLUT_DEPTH) ? 24 : 0, 0, 0, nullptr);
+  // GLUT_MULTISAMPLE: a 4-sample buffer (utahgl's OSMESA_SAMPLES_UTAHGL).
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         (t.init_mode & GLUT_DEPTH) ? 24 : 0,
+                         OSMESA_SAMPLES_UTAHGL,
+                         (t.init_mode & GLUT_MULTISAMPLE) ? 4 : 0,
+                         0};
+  w->context = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!w->context) error("glutCreateWindow: could not create a utahgl context");
   Window &win = *w;
   t.windows.push_back(std::move(w));

@@ -41,6 +41,10 @@ extern "C" {
 #define OSMESA_COMPAT_PROFILE 0x35
 #define OSMESA_CONTEXT_MAJOR_VERSION 0x36
 #define OSMESA_CONTEXT_MINOR_VERSION 0x37
+/* utahgl's own OSMesaCreateContextAttribs attribute (not Mesa's): the samples of a
+ * multisample buffer, 0 (none) or 4; the caller's buffer holds their resolution
+ * after glFlush or glFinish. */
+#define OSMESA_SAMPLES_UTAHGL 0x7501
 
 typedef struct osmesa_context *OSMesaContext;
 typedef void (*OSMESAproc)(void);

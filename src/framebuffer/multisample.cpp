@@ -69,8 +69,7 @@ void allocate_samples(Framebuffer& fb, int samples) {
   }
   fb.multisample = std::move(ms);
   fb.samples = kMultisampleSamples;
-  fb.multisample->resolved = false;
-  resolve(&fb);
+  broadcast_color(fb);  // the samples start as the buffers' pixels
 }
 
 void resolve(Framebuffer* fb) {
@@ -98,7 +97,7 @@ void broadcast_color(Framebuffer& fb) {
     if (fb.back.origin != nullptr && p.back.origin != nullptr)
       copy_color(fb.back, p.back, fb.width, fb.height);
   }
-  fb.multisample->resolved = true;
+  fb.multisample->resolved = false;  // the depth and stencil resolution may be older
 }
 
 void swap_samples(Framebuffer& fb) {

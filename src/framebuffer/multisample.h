@@ -36,8 +36,8 @@ struct MultisampleBuffer {
 };
 
 // Gives fb (laid out already) sample planes of its size, format and depth and
-// stencil bits, cleared as new buffers are; samples 0 removes them. May throw
-// std::bad_alloc.
+// stencil bits: colour as fb's buffers hold it, depth and stencil cleared as
+// new buffers are; samples 0 removes them. May throw std::bad_alloc.
 void allocate_samples(Framebuffer& fb, int samples);
 
 // Makes fb's colour buffers the average of the colour samples and its depth

@@ -11,6 +11,7 @@
 
 #include "api/entry.h"
 #include "framebuffer/framebuffer.h"
+#include "framebuffer/multisample.h"
 #include "platform/procs.h"
 #include "state/context.h"
 
@@ -22,6 +23,7 @@ struct osmesa_context {
   GLenum type = GL_UNSIGNED_BYTE;
   GLint row_length = 0;  // OSMESA_ROW_LENGTH in pixels; 0 means the width
   bool y_up = true;      // OSMESA_Y_UP: row 0 of the buffer is the bottom row
+  int samples = 0;       // OSMESA_SAMPLES_UTAHGL: 0 or 4 (§3.2.1)
 };
 
 namespace utahgl::platform {
@@ -87,6 +89,19 @@ bool resize_ancillary(osmesa_context& c, GLsizei width, GLsizei height) {
   return true;
 }
 
+// §3.2.1: a multisample context's sample planes start as the caller's buffer
+// (made again for a new buffer or size); all or nothing on OUT_OF_MEMORY.
+bool follow_samples(osmesa_context& c, bool buffer_changed) {
+  if (c.samples == 0 || !buffer_changed) return true;
+  try {
+    allocate_samples(c.fb, c.samples);
+  } catch (const std::bad_alloc&) {
+    allocate_samples(c.fb, 0);
+    return false;
+  }
+  return true;
+}
+
 // A share list shares display lists and buffer objects (§2.9, §5.4), as in Mesa.
 osmesa_context* create(GLenum format, GLint depth_bits, GLint stencil_bits, GLint accum_bits,
                        OSMesaContext share) {
@@ -112,6 +127,7 @@ struct Attribs {
   GLint accum_bits = 0;
   GLint profile = OSMESA_COMPAT_PROFILE;
   GLint major = 1, minor = 0;
+  GLint samples = 0;
 };
 
 bool parse_attribs(const int* list, Attribs& a) {
@@ -124,11 +140,14 @@ bool parse_attribs(const int* list, Attribs& a) {
       case OSMESA_PROFILE: a.profile = p[1]; break;
       case OSMESA_CONTEXT_MAJOR_VERSION: a.major = p[1]; break;
       case OSMESA_CONTEXT_MINOR_VERSION: a.minor = p[1]; break;
+      case OSMESA_SAMPLES_UTAHGL: a.samples = p[1]; break;
       default: return false;
     }
   }
-  // Only a compatibility context of GL 1.x can be had.
-  return a.profile == OSMESA_COMPAT_PROFILE && a.major == 1 && a.minor >= 0 && a.minor <= 5;
+  // Only a compatibility context of GL 1.x can be had; a multisample buffer has 4 samples.
+  const bool samples = a.samples == 0 || a.samples == kMultisampleSamples;
+  return a.profile == OSMESA_COMPAT_PROFILE && a.major == 1 && a.minor >= 0 && a.minor <= 5 &&
+         samples;
 }
 
 // The OSMesa functions themselves; the GL ones come from gl_proc.
@@ -170,7 +189,13 @@ UTAHGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* att
                                                                   OSMesaContext share) {
   Attribs a;
   if (!parse_attribs(attribList, a)) return nullptr;
-  return create(a.format, a.depth_bits, a.stencil_bits, a.accum_bits, share);
+  osmesa_context* c = create(a.format, a.depth_bits, a.stencil_bits, a.accum_bits, share);
+  if (c && a.samples > 0) {
+    c->samples = a.samples;
+    // §3.2.1: the caller's buffer shows the samples' resolution once drawing is flushed.
+    c->gl.flush_front = [c] { resolve(&c->fb); };
+  }
+  return c;
 }
 
 UTAHGL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
@@ -193,11 +218,14 @@ UTAHGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* bu
       width > kMaxFramebufferDim || height > kMaxFramebufferDim)
     return GL_FALSE;
   if (!resize_ancillary(*ctx, width, height)) return GL_FALSE;
+  const bool buffer_changed = ctx->buffer != buffer || ctx->fb.width != width ||
+                              ctx->fb.height != height || ctx->fb.multisample == nullptr;
   ctx->buffer = buffer;
   ctx->type = type;
   ctx->fb.width = width;
   ctx->fb.height = height;
   layout_color(*ctx);
+  if (!follow_samples(*ctx, buffer_changed)) return GL_FALSE;
   ctx->gl.draw_framebuffer = &ctx->fb;
   ctx->gl.read_framebuffer = &ctx->fb;
   ctx->gl.dirty = kDirtyAll;

@@ -227,3 +227,42 @@ TEST(GlxChooseVisual, AlphaOfZeroPrefersNone) {
 }
 
 }  // namespace
+
+namespace {
+
+// GLX 1.4 §3.3.3: GLX_SAMPLE_BUFFERS and GLX_SAMPLES are minimums sorted
+// smaller first after the auxiliary buffers (before depth); more samples than
+// offered match nothing. §3.4: glXChooseVisual prefers the fewest samples.
+TEST(GlxConfigs, MultisampleMinimumAndSort) {
+  std::vector<FBConfig> all = {config(1, true, 24, 8), config(2, true, 0, 0),
+                               config(3, true, 24, 8), config(4, true, 0, 0)};
+  all[2].samples = all[3].samples = 4;
+  const auto ids = [&](const std::vector<int>& attribs) {
+    std::vector<const FBConfig*> out;
+    EXPECT_TRUE(choose_configs(all, attribs.data(), out));
+    std::vector<int> v;
+    for (const FBConfig* c : out) v.push_back(c->id);
+    return v;
+  };
+  EXPECT_EQ(ids({None}), (std::vector<int>{1, 2, 3, 4}));  // fewer samples before more depth
+  EXPECT_EQ(ids({GLX_SAMPLE_BUFFERS, 1, None}), (std::vector<int>{3, 4}));
+  EXPECT_EQ(ids({GLX_SAMPLES, 4, GLX_DEPTH_SIZE, 1, None}), (std::vector<int>{3}));
+  EXPECT_TRUE(ids({GLX_SAMPLES, 8, None}).empty());
+  int value = -1;
+  EXPECT_TRUE(all[2].attribute(GLX_SAMPLES, value));
+  EXPECT_EQ(value, 4);
+  EXPECT_TRUE(all[2].attribute(GLX_SAMPLE_BUFFERS, value));
+  EXPECT_EQ(value, 1);
+  EXPECT_TRUE(all[0].attribute(GLX_SAMPLE_BUFFERS, value));
+  EXPECT_EQ(value, 0);
+  const int plain[] = {GLX_RGBA, GLX_DOUBLEBUFFER, None};
+  const int four[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_SAMPLES_ARB, 4, None};
+  const int eight[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_SAMPLES_ARB, 8, None};
+  ASSERT_NE(choose_visual_config(all, plain), nullptr);
+  EXPECT_EQ(choose_visual_config(all, plain)->samples, 0);
+  ASSERT_NE(choose_visual_config(all, four), nullptr);
+  EXPECT_EQ(choose_visual_config(all, four)->samples, 4);
+  EXPECT_EQ(choose_visual_config(all, eight), nullptr);
+}
+
+}  // namespace
