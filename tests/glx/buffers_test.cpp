@@ -177,7 +177,7 @@ TEST(Buffers, AccumulationConfigs) {
   int all = 0;
   GLXFBConfig* configs = glXGetFBConfigs(dpy, screen, &all);
   ASSERT_GT(all, 0);
-  int with_accum = 0;
+  int with_accum = 0, multisampled = 0;
   for (int i = 0; i < all; ++i) {
     int red = -1, green = -1, blue = -1, alpha = -1, caveat = 0;
     glXGetFBConfigAttrib(dpy, configs[i], GLX_ACCUM_RED_SIZE, &red);
@@ -191,9 +191,18 @@ TEST(Buffers, AccumulationConfigs) {
     EXPECT_EQ(alpha, red);
     EXPECT_EQ(caveat, red ? GLX_SLOW_CONFIG : GLX_NONE);
     with_accum += red > 0;
+    int samples = -1;
+    glXGetFBConfigAttrib(dpy, configs[i], GLX_SAMPLES, &samples);
+    multisampled += samples > 0;
+    if (samples > 0) {
+      EXPECT_EQ(red, 0);  // no accumulation with samples, as llvmpipe offers them
+    }
   }
   XFree(configs);
-  EXPECT_EQ(with_accum * 2, all);  // every kind of buffers with and without
+  // Every single-sample kind of buffers with and without, and those without again
+  // with 4 samples.
+  EXPECT_EQ(with_accum * 2, all - multisampled);
+  EXPECT_EQ(multisampled, with_accum);
   // §3.3.3: with no accumulation asked, the configurations without come first.
   int n = 0;
   const int plain[] = {GLX_DOUBLEBUFFER, True, None};
