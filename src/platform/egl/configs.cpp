@@ -44,9 +44,9 @@ bool attribute(const Config& c, EGLint attribute, EGLint& value) {
     case EGL_MIN_SWAP_INTERVAL:
     case EGL_TRANSPARENT_RED_VALUE:
     case EGL_TRANSPARENT_GREEN_VALUE:
-    case EGL_TRANSPARENT_BLUE_VALUE:
-    case EGL_SAMPLE_BUFFERS:  // no multisample configurations
-    case EGL_SAMPLES: value = 0; return true;
+    case EGL_TRANSPARENT_BLUE_VALUE: value = 0; return true;
+    case EGL_SAMPLE_BUFFERS: value = f.samples > 0 ? 1 : 0; return true;
+    case EGL_SAMPLES: value = f.samples; return true;
     case EGL_BIND_TO_TEXTURE_RGB:
     case EGL_BIND_TO_TEXTURE_RGBA: value = EGL_FALSE; return true;
     case EGL_COLOR_BUFFER_TYPE: value = EGL_RGB_BUFFER; return true;
@@ -169,14 +169,14 @@ EGLint requested_color_bits(const Config& c, const Request& r) {
 
 // §3.4.1's sort, rule by rule: caveat (1: none first; all are EGL_NONE),
 // colour buffer type (2: all RGB), more requested colour bits (3), smaller
-// EGL_BUFFER_SIZE (4), fewer sample buffers (5) and samples (6; all 0), smaller
+// EGL_BUFFER_SIZE (4), fewer sample buffers (5) and samples (6), smaller
 // depth (7), stencil (8) and alpha mask (9, all 0), the native visual type
 // (10, implementation-defined: equal), then the smaller EGL_CONFIG_ID (11).
 auto sort_key(const Config& c, const Request& r) {
   EGLint buffer_size = 0;
   attribute(c, EGL_BUFFER_SIZE, buffer_size);
-  return std::tuple(-requested_color_bits(c, r), buffer_size, c.fb.depth_size, c.fb.stencil_size,
-                    c.fb.id);
+  return std::tuple(-requested_color_bits(c, r), buffer_size, c.fb.samples > 0, c.fb.samples,
+                    c.fb.depth_size, c.fb.stencil_size, c.fb.id);
 }
 
 }  // namespace

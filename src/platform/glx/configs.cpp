@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 
+#include "framebuffer/multisample.h"
 #include "state/limits.h"
 
 namespace utahgl::glx {
@@ -25,14 +26,14 @@ bool attribute(const FBConfig& c, int attribute, int& value) {
     case GLX_LEVEL:
     case GLX_STEREO:
     case GLX_AUX_BUFFERS:
-    case GLX_SAMPLE_BUFFERS:
-    case GLX_SAMPLES:
     case GLX_TRANSPARENT_INDEX_VALUE:
     case GLX_TRANSPARENT_RED_VALUE:
     case GLX_TRANSPARENT_GREEN_VALUE:
     case GLX_TRANSPARENT_BLUE_VALUE:
     case GLX_TRANSPARENT_ALPHA_VALUE: value = 0; return true;
     case GLX_DOUBLEBUFFER: value = c.double_buffer ? True : False; return true;
+    case GLX_SAMPLE_BUFFERS: value = c.samples > 0 ? 1 : 0; return true;
+    case GLX_SAMPLES: value = c.samples; return true;
     case GLX_RED_SIZE:
     case GLX_GREEN_SIZE:
     case GLX_BLUE_SIZE: value = kChannelBits; return true;
@@ -143,9 +144,10 @@ int requested_sum(const FBConfig& config, const Request& r, std::initializer_lis
 // requested colour bits (2: a component asked as 0 or GLX_DONT_CARE is not
 // counted), the smaller GLX_BUFFER_SIZE (3: without alpha before with it
 // when alpha is not asked for), single-buffered before double-buffered (4),
-// more depth (6), less stencil (7), more requested accumulation bits (8),
-// then the smaller ID. Auxiliary buffers (5) and the visual type (9) are
-// equal in every configuration offered.
+// fewer sample buffers, then fewer samples (GLX 1.4's rules after 5), more
+// depth (6), less stencil (7), more requested accumulation bits (8), then the
+// smaller ID. Auxiliary buffers (5) and the visual type (9) are equal in
+// every configuration offered.
 auto sort_key(const FBConfig& c, const Request& r) {
   int caveat = GLX_NONE;
   attribute(c, GLX_CONFIG_CAVEAT, caveat);
@@ -155,8 +157,8 @@ auto sort_key(const FBConfig& c, const Request& r) {
       c, r, {GLX_ACCUM_RED_SIZE, GLX_ACCUM_GREEN_SIZE, GLX_ACCUM_BLUE_SIZE, GLX_ACCUM_ALPHA_SIZE});
   int buffer_size = 0;
   attribute(c, GLX_BUFFER_SIZE, buffer_size);
-  return std::tuple(caveat != GLX_NONE, -color, buffer_size, c.double_buffer, -c.depth_size,
-                    c.stencil_size, -accum, c.id);
+  return std::tuple(caveat != GLX_NONE, -color, buffer_size, c.double_buffer, c.samples > 0,
+                    c.samples, -c.depth_size, c.stencil_size, -accum, c.id);
 }
 
 }  // namespace
@@ -226,13 +228,14 @@ bool satisfies(const FBConfig& c, const Request& r) {
 }
 
 // §3.4: an alpha, depth or accumulation request of zero prefers the smallest
-// (none), otherwise the largest; stencil prefers the smallest that satisfies.
+// (none), otherwise the largest; stencil prefers the smallest that satisfies,
+// and so do GLX_SAMPLE_BUFFERS and GLX_SAMPLES (GLX_ARB_multisample).
 auto visual_key(const FBConfig& c, const Request& r) {
   const auto want = [&](int a) { return r.contains(a) ? r.at(a) : 0; };
   const int alpha = want(GLX_ALPHA_SIZE) == 0 ? c.alpha_size : -c.alpha_size;
   const int depth = want(GLX_DEPTH_SIZE) == 0 ? c.depth_size : -c.depth_size;
   const int accum = want(GLX_ACCUM_RED_SIZE) == 0 ? c.accum_size : -c.accum_size;
-  return std::tuple(alpha, depth, c.stencil_size, accum, c.id);
+  return std::tuple(alpha, depth, c.stencil_size, accum, c.samples, c.id);
 }
 
 }  // namespace

@@ -5,24 +5,43 @@
 #include <iterator>
 #include <utility>
 
+#include "framebuffer/multisample.h"
+
 namespace utahgl::x11 {
 namespace {
 
 // The kinds of buffers each visual carries: double or single, and depth 24
 // with stencil 8, depth 24 alone, or neither; then each of those again with
-// an accumulation buffer. Those come last and, as Mesa's llvmpipe lists
-// them, with GLX_SLOW_CONFIG: table 3.4 sorts them after the others.
+// an accumulation buffer. Those come after the others and, as Mesa's
+// llvmpipe lists them, with GLX_SLOW_CONFIG: table 3.4 sorts them after the
+// others. Last, as llvmpipe offers them, the kinds without accumulation with
+// a multisample buffer of kMultisampleSamples samples.
 struct Kind {
   bool double_buffer;
   int depth_size;
   int stencil_size;
   int accum_size;
+  int samples = 0;
 };
-constexpr Kind kKinds[] = {
-    {true, 24, 8, 0},          {true, 0, 0, 0},           {false, 24, 8, 0},
-    {false, 0, 0, 0},          {true, 24, 0, 0},          {false, 24, 0, 0},
-    {true, 24, 8, kAccumBits}, {true, 0, 0, kAccumBits},  {false, 24, 8, kAccumBits},
-    {false, 0, 0, kAccumBits}, {true, 24, 0, kAccumBits}, {false, 24, 0, kAccumBits}};
+constexpr int kSamples = kMultisampleSamples;
+constexpr Kind kKinds[] = {{true, 24, 8, 0},
+                           {true, 0, 0, 0},
+                           {false, 24, 8, 0},
+                           {false, 0, 0, 0},
+                           {true, 24, 0, 0},
+                           {false, 24, 0, 0},
+                           {true, 24, 8, kAccumBits},
+                           {true, 0, 0, kAccumBits},
+                           {false, 24, 8, kAccumBits},
+                           {false, 0, 0, kAccumBits},
+                           {true, 24, 0, kAccumBits},
+                           {false, 24, 0, kAccumBits},
+                           {true, 24, 8, 0, kSamples},
+                           {true, 0, 0, 0, kSamples},
+                           {false, 24, 8, 0, kSamples},
+                           {false, 0, 0, 0, kSamples},
+                           {true, 24, 0, 0, kSamples},
+                           {false, 24, 0, 0, kSamples}};
 
 int pixmap_bits_per_pixel(Display* dpy, int depth) {
   int n = 0, bpp = 0;
@@ -40,6 +59,7 @@ FBConfig config_of(const Kind& k, int id, int alpha_size) {
   c.depth_size = k.depth_size;
   c.stencil_size = k.stencil_size;
   c.accum_size = k.accum_size;
+  c.samples = k.samples;
   c.alpha_size = alpha_size;
   return c;
 }

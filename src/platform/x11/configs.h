@@ -2,8 +2,9 @@
 // §3.4), one list for both faces: RGBA8 on every 24-bit TrueColor visual with
 // 8-bit channels, single or double buffered, with a 24-bit depth and 8-bit
 // stencil buffer, depth only, or neither, each with or without an
-// accumulation buffer; and all of them again without alpha (RGB8) on the
-// visuals laid out as BGRA. Each face reads them through its own attribute
+// accumulation buffer; those without one again with a 4-sample multisample
+// buffer (GLX_ARB_multisample, EGL_SAMPLES); and all of them again without
+// alpha (RGB8) on the visuals laid out as BGRA. Each face reads them through its own attribute
 // table (glx/configs.h, egl/configs.h).
 #pragma once
 
@@ -27,6 +28,7 @@ struct FBConfig {
   int depth_size = 0;
   int stencil_size = 0;
   int accum_size = 0;  // per component
+  int samples = 0;     // §3.2.1's multisample buffer: 0, or kMultisampleSamples
 
   // The colour buffers' layout: the XImage's, its fourth byte unused without alpha.
   ColorFormat buffer_format() const;

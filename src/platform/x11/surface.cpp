@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "framebuffer/draw_buffer.h"
+#include "framebuffer/multisample.h"
 #include "platform/x11/display.h"
 #include "state/context.h"
 #include "state/limits.h"
@@ -89,6 +90,7 @@ bool Surface::shows_on_flush(GLenum draw_buffer) const {
 
 void Surface::swap() {
   if (fb.back.origin == nullptr) return;
+  swap_samples(fb);  // multisample: the back resolved, its samples the front's too
   const ptrdiff_t row_bytes = -fb.color.row_stride;
   const size_t bytes = static_cast<size_t>(row_bytes) * static_cast<size_t>(fb.height);
   std::memcpy(fb.color.origin - (fb.height - 1) * row_bytes, back_pixels_.data(), bytes);
@@ -147,6 +149,7 @@ void Surface::drop_buffers() {
   fb.accum.data.clear();
   fb.width = fb.height = 0;
   fb.color.origin = fb.back.origin = nullptr;
+  allocate_samples(fb, 0);
 }
 
 bool Surface::allocate(int width, int height) {
@@ -166,6 +169,7 @@ bool Surface::allocate(int width, int height) {
     if (fb.has_stencil()) fb.stencil.data.assign(pixels, 0);
     fb.accum.bits = accum_storage_bits(config->accum_size);
     if (fb.has_accum()) fb.accum.data.assign(4 * pixels, 0);
+    allocate_samples(fb, config->samples);
   } catch (const std::bad_alloc&) {
     drop_buffers();
     return false;
@@ -189,6 +193,7 @@ bool Surface::geometry(int& width, int& height) {
 // image, and brings the errors of the requests before it to the quiet section.
 bool Surface::present() {
   if (gone || !dpy || kind == Kind::kPbuffer || !image_) return !gone;
+  resolve(&fb);  // multisample: the front shows its samples' average
   int width = 0, height = 0;
   bool alive = false;
   const bool quiet = quietly(dpy, [&] {
@@ -262,6 +267,7 @@ void Surface::pull() {
     XGetSubImage(dpy, xid, 0, 0, static_cast<unsigned>(fb.width), static_cast<unsigned>(fb.height),
                  AllPlanes, ZPixmap, image_, 0, 0);
   });
+  broadcast_color(fb);  // multisample: every sample takes the pixmap's pixels
 }
 
 std::shared_ptr<Surface> make_surface(Display* dpy, XID xid, Surface::Kind kind,
