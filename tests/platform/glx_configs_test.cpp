@@ -249,11 +249,11 @@ TEST(GlxConfigs, MultisampleMinimumAndSort) {
   EXPECT_EQ(ids({GLX_SAMPLES, 4, GLX_DEPTH_SIZE, 1, None}), (std::vector<int>{3}));
   EXPECT_TRUE(ids({GLX_SAMPLES, 8, None}).empty());
   int value = -1;
-  EXPECT_TRUE(all[2].attribute(GLX_SAMPLES, value));
+  EXPECT_TRUE(utahgl::glx::attribute(all[2], GLX_SAMPLES, value));
   EXPECT_EQ(value, 4);
-  EXPECT_TRUE(all[2].attribute(GLX_SAMPLE_BUFFERS, value));
+  EXPECT_TRUE(utahgl::glx::attribute(all[2], GLX_SAMPLE_BUFFERS, value));
   EXPECT_EQ(value, 1);
-  EXPECT_TRUE(all[0].attribute(GLX_SAMPLE_BUFFERS, value));
+  EXPECT_TRUE(utahgl::glx::attribute(all[0], GLX_SAMPLE_BUFFERS, value));
   EXPECT_EQ(value, 0);
   const int plain[] = {GLX_RGBA, GLX_DOUBLEBUFFER, None};
   const int four[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_SAMPLES_ARB, 4, None};
