@@ -21,6 +21,7 @@ PACKAGES=(
   x11-utils                           # xwininfo: finding the demo windows (demos/demos.sh)
   libglvnd-core-dev                   # glvnd/libglxabi.h: the GLX vendor libGLX_utahgl.so.0
   libgl-dev libopengl-dev             # glvnd's libGL, libGLX + libOpenGL: the vendor's test clients
+  libegl-dev libegl-mesa0             # <EGL/egl.h> for the EGL face; Mesa's EGL: the reference of the EGL replays
   piglit mesa-utils                   # piglit's GL 1.x tests through the GLX drop-in (conformance/piglit); glxinfo
   glew-utils                          # glewinfo, visualinfo: GLEW programs on the drop-in (dropin.glewinfo)
   apitrace xscreensaver-gl xscreensaver-gl-extra xscreensaver-data xdotool # replays, hacks live (conformance/replay)

@@ -3,7 +3,11 @@
 side by side, by the conformance bar: per scene at least 99.9 % of the pixels within 2 levels in
 every channel. The DEVIATIONS (and scenes named on the command line after the images) are
 reported, not failed. Prints per scene the share within 2 levels and the largest difference."""
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from compare_ppm import read_ppm  # noqa: E402
 
 NAMES = ["fan", "smooth_depth", "multisample_off", "sample_coverage", "alpha_to_coverage",
          "stencil", "bitmap_pixels", "lines_points"]
@@ -13,24 +17,6 @@ TILE = 96
 # sample from the other triangle than llvmpipe gives them (per-sample depth at the sample
 # positions here; llvmpipe's per-sample depth evaluation was not traced).
 DEVIATIONS = {"lines_points", "smooth_depth"}
-
-
-def read_ppm(path):
-    with open(path, "rb") as f:
-        data = f.read()
-    fields, pos = [], 0
-    while len(fields) < 4:
-        while data[pos:pos + 1].isspace():
-            pos += 1
-        end = pos
-        while not data[end:end + 1].isspace():
-            end += 1
-        fields.append(data[pos:end])
-        pos = end
-    if fields[0] != b"P6" or fields[3] != b"255":
-        sys.exit(f"{path}: not an 8-bit binary PPM")
-    w, h = int(fields[1]), int(fields[2])
-    return w, h, data[pos + 1:pos + 1 + w * h * 3]
 
 
 def main():

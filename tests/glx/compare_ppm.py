@@ -40,4 +40,5 @@ def main():
                  f"{tuple(img[p * 3:p * 3 + 3])}, reference {tuple(ref[p * 3:p * 3 + 3])}")
 
 
-main()
+if __name__ == "__main__":
+    main()
