@@ -11,9 +11,10 @@
 
 #define EGL_FN(name) static __typeof__(&name) p_##name;
 EGL_FN(eglGetDisplay)
-EGL_FN(eglInitialize) EGL_FN(eglBindAPI) EGL_FN(eglChooseConfig) EGL_FN(eglCreateContext)
-    EGL_FN(eglCreateWindowSurface) EGL_FN(eglMakeCurrent) EGL_FN(eglDestroySurface)
-        EGL_FN(eglDestroyContext) EGL_FN(eglTerminate) EGL_FN(eglSwapBuffers)
+EGL_FN(eglInitialize)
+EGL_FN(eglBindAPI) EGL_FN(eglChooseConfig) EGL_FN(eglCreateContext) EGL_FN(eglCreateWindowSurface)
+    EGL_FN(eglMakeCurrent) EGL_FN(eglDestroySurface) EGL_FN(eglDestroyContext) EGL_FN(eglTerminate)
+        EGL_FN(eglSwapBuffers)
 
             static Display *x;
 static EGLDisplay dpy;

@@ -36,8 +36,8 @@ static int check(EGLenum platform, const char *name) {
   printf("%s: EGL_VENDOR %s, GL_VENDOR %s, GL_VERSION %s, pixel %d %d %d %d\n", name, egl_vendor,
          gl_vendor, (const char *)glGetString(GL_VERSION), rgba[0], rgba[1], rgba[2], rgba[3]);
   const int ok = egl_vendor && strcmp(egl_vendor, "utahgl") == 0 && gl_vendor &&
-                 strstr(gl_vendor, "utahgl") && rgba[0] == 51 && rgba[1] == 102 &&
-                 rgba[2] == 153 && rgba[3] == 255 && glGetError() == GL_NO_ERROR;
+                 strstr(gl_vendor, "utahgl") && rgba[0] == 51 && rgba[1] == 102 && rgba[2] == 153 &&
+                 rgba[3] == 255 && glGetError() == GL_NO_ERROR;
   eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroySurface(dpy, s);
   eglDestroyContext(dpy, ctx);

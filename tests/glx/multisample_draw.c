@@ -23,7 +23,8 @@ static void store_tile(int tile, const unsigned char *rgba_bottom_up) {
   for (int y = 0; y < S; ++y)
     for (int x = 0; x < S; ++x)
       for (int c = 0; c < 3; ++c)
-        g_image[((S - 1 - y) * S * SCENES + tile * S + x) * 3 + c] = rgba_bottom_up[(y * S + x) * 4 + c];
+        g_image[((S - 1 - y) * S * SCENES + tile * S + x) * 3 + c] =
+            rgba_bottom_up[(y * S + x) * 4 + c];
 }
 
 static int channel(unsigned long pixel, unsigned long mask) {
@@ -77,24 +78,30 @@ static void scene(int k) {
   start();
   switch (k) {
     case 0: fan(); break;
-    case 1:  /* smooth shading and depth: two triangles crossing */
+    case 1: /* smooth shading and depth: two triangles crossing */
       glEnable(GL_DEPTH_TEST);
       glBegin(GL_TRIANGLES);
-      glColor3f(1, 0, 0); glVertex3f(5, 10, -0.5f);
-      glColor3f(0, 1, 0); glVertex3f(90, 30, 0.5f);
-      glColor3f(0, 0, 1); glVertex3f(30, 88, 0.5f);
-      glColor3f(1, 1, 0); glVertex3f(10, 80, 0.3f);
-      glColor3f(1, 1, 1); glVertex3f(85, 85, -0.6f);
-      glColor3f(0, 1, 1); glVertex3f(60, 4, 0.0f);
+      glColor3f(1, 0, 0);
+      glVertex3f(5, 10, -0.5f);
+      glColor3f(0, 1, 0);
+      glVertex3f(90, 30, 0.5f);
+      glColor3f(0, 0, 1);
+      glVertex3f(30, 88, 0.5f);
+      glColor3f(1, 1, 0);
+      glVertex3f(10, 80, 0.3f);
+      glColor3f(1, 1, 1);
+      glVertex3f(85, 85, -0.6f);
+      glColor3f(0, 1, 1);
+      glVertex3f(60, 4, 0.0f);
       glEnd();
       glDisable(GL_DEPTH_TEST);
       break;
-    case 2:  /* MULTISAMPLE off: single-sample rules, the result in every sample */
+    case 2: /* MULTISAMPLE off: single-sample rules, the result in every sample */
       glDisable(GL_MULTISAMPLE);
       fan();
       glEnable(GL_MULTISAMPLE);
       break;
-    case 3:  /* SAMPLE_COVERAGE, plain and inverted */
+    case 3: /* SAMPLE_COVERAGE, plain and inverted */
       glEnable(GL_SAMPLE_COVERAGE);
       glSampleCoverage(0.5f, GL_FALSE);
       glColor3f(1, 1, 1);
@@ -107,7 +114,7 @@ static void scene(int k) {
       glRectf(60, 8, 90, 30);
       glDisable(GL_SAMPLE_COVERAGE);
       break;
-    case 4:  /* SAMPLE_ALPHA_TO_COVERAGE, with and without SAMPLE_ALPHA_TO_ONE */
+    case 4: /* SAMPLE_ALPHA_TO_COVERAGE, with and without SAMPLE_ALPHA_TO_ONE */
       glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
       for (int i = 0; i < 5; ++i) {
         glColor4f(1, 1, 1, 0.1f + 0.2f * i);
@@ -124,13 +131,15 @@ static void scene(int k) {
       glDisable(GL_SAMPLE_ALPHA_TO_ONE);
       glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
       break;
-    case 5:  /* per-sample stencil: a slanted triangle marks the stencil, a quad shows it */
+    case 5: /* per-sample stencil: a slanted triangle marks the stencil, a quad shows it */
       glEnable(GL_STENCIL_TEST);
       glStencilFunc(GL_ALWAYS, 1, 0xff);
       glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
       glColorMask(0, 0, 0, 0);
       glBegin(GL_TRIANGLES);
-      glVertex2f(10, 12); glVertex2f(88, 30); glVertex2f(35, 85);
+      glVertex2f(10, 12);
+      glVertex2f(88, 30);
+      glVertex2f(35, 85);
       glEnd();
       glColorMask(1, 1, 1, 1);
       glStencilFunc(GL_EQUAL, 1, 0xff);
@@ -138,7 +147,7 @@ static void scene(int k) {
       glRectf(0, 0, S, S);
       glDisable(GL_STENCIL_TEST);
       break;
-    case 6: {  /* bitmaps and pixel rectangles at integral positions */
+    case 6: { /* bitmaps and pixel rectangles at integral positions */
       static const unsigned char bits[8] = {0x18, 0x3c, 0x7e, 0xff, 0xff, 0x7e, 0x3c, 0x18};
       static unsigned char pixels[16 * 16 * 4];
       for (int i = 0; i < 16 * 16; ++i) {
@@ -158,7 +167,7 @@ static void scene(int k) {
       glCopyPixels(40, 50, 32, 32, GL_COLOR);
       break;
     }
-    case 7:  /* lines and points */
+    case 7: /* lines and points */
       glColor3f(1, 1, 1);
       for (int w = 1; w <= 3; w += 2) {
         glLineWidth((float)w);
@@ -191,9 +200,25 @@ int main(int argc, char **argv) {
   }
   Display *dpy = XOpenDisplay(NULL);
   if (!dpy) return 1;
-  const int attribs[] = {GLX_RENDER_TYPE, GLX_RGBA_BIT, GLX_DOUBLEBUFFER, True, GLX_RED_SIZE, 8,
-                         GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8, GLX_DEPTH_SIZE, 24, GLX_STENCIL_SIZE, 8,
-                         GLX_SAMPLE_BUFFERS, 1, GLX_SAMPLES, 4, None};
+  const int attribs[] = {GLX_RENDER_TYPE,
+                         GLX_RGBA_BIT,
+                         GLX_DOUBLEBUFFER,
+                         True,
+                         GLX_RED_SIZE,
+                         8,
+                         GLX_GREEN_SIZE,
+                         8,
+                         GLX_BLUE_SIZE,
+                         8,
+                         GLX_DEPTH_SIZE,
+                         24,
+                         GLX_STENCIL_SIZE,
+                         8,
+                         GLX_SAMPLE_BUFFERS,
+                         1,
+                         GLX_SAMPLES,
+                         4,
+                         None};
   int n = 0;
   GLXFBConfig *configs = glXChooseFBConfig(dpy, DefaultScreen(dpy), attribs, &n);
   if (!configs || n == 0) {
