@@ -14,6 +14,8 @@ namespace {
 
 using glxtest::Frame;
 using glxtest::Image;
+using glxtest::scene_name;
+using glxtest::scenes_named;
 
 enum class Target { kWindow, kPixmap, kPbuffer, kSurfaceless };
 
@@ -116,21 +118,11 @@ std::vector<const scene*> all_scenes() {
 // Diverse scenes for the other surfaces: lighting, primitives, clipping,
 // depth, stencil, lists, arrays, buffers, bitmaps, evaluators, GLU, readback.
 std::vector<const scene*> some_scenes() {
-  std::vector<const scene*> out;
-  for (const char* name :
-       {"light_spot_cutoff", "light_two_sided", "shade_smooth", "prim_triangle_fan",
-        "prim_line_loop", "clip_near", "depth_funcs", "cull_face", "lists_nested",
-        "arrays_draw_elements_interleaved", "buffers_vbo_interleaved", "bitmap_text",
-        "eval_map2_lit_fill", "glu_sphere_smooth", "readback_rgba", "xform_viewport"}) {
-    const scene* s = scene_find(name);
-    EXPECT_NE(s, nullptr) << name;
-    if (s) out.push_back(s);
-  }
-  return out;
-}
-
-std::string scene_name(const testing::TestParamInfo<const scene*>& info) {
-  return info.param->name;
+  return scenes_named({"light_spot_cutoff", "light_two_sided", "shade_smooth", "prim_triangle_fan",
+                       "prim_line_loop", "clip_near", "depth_funcs", "cull_face", "lists_nested",
+                       "arrays_draw_elements_interleaved", "buffers_vbo_interleaved", "bitmap_text",
+                       "eval_map2_lit_fill", "glu_sphere_smooth", "readback_rgba",
+                       "xform_viewport"});
 }
 
 class WindowSurface : public testing::TestWithParam<const scene*> {};

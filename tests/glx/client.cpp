@@ -264,6 +264,20 @@ void wait_mapped(Display* dpy, ::Window w) {
   while (e.type != MapNotify);
 }
 
+std::vector<const scene*> scenes_named(std::initializer_list<const char*> names) {
+  std::vector<const scene*> out;
+  for (const char* name : names) {
+    const scene* s = scene_find(name);
+    EXPECT_NE(s, nullptr) << name;
+    if (s) out.push_back(s);
+  }
+  return out;
+}
+
+std::string scene_name(const testing::TestParamInfo<const scene*>& info) {
+  return info.param->name;
+}
+
 }  // namespace glxtest
 
 int main(int argc, char** argv) {

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -96,5 +97,10 @@ struct CurrentWindow {
   ::Window win;
 };
 void run_frame(const Frame& f);  // glClearColor, draw(), no flush
+
+// The conformance scenes of `names` (each must exist), for parameterised tests.
+std::vector<const scene*> scenes_named(std::initializer_list<const char*> names);
+// A parameterised scene test's name: the scene's.
+std::string scene_name(const testing::TestParamInfo<const scene*>& info);
 
 }  // namespace glxtest

@@ -118,37 +118,27 @@ std::vector<const scene*> all_scenes() {
 // primitives, clipping, depth, lists, arrays, buffers, bitmaps and the raster
 // position, evaluators, GLU, readback, accumulation, colour buffer selection.
 std::vector<const scene*> some_scenes() {
-  std::vector<const scene*> out;
-  for (const char* name : {"light_spot_cutoff",
-                           "light_two_sided",
-                           "shade_smooth",
-                           "prim_triangle_fan",
-                           "prim_line_loop",
-                           "clip_near",
-                           "clip_behind_eye",
-                           "depth_funcs",
-                           "cull_face",
-                           "accum_mult_add",
-                           "lists_nested",
-                           "lists_bitmap_text",
-                           "arrays_draw_elements_interleaved",
-                           "buffers_vbo_interleaved",
-                           "bitmap_text",
-                           "bitmap_raster_lit",
-                           "eval_map2_lit_fill",
-                           "glu_sphere_smooth",
-                           "readback_rgba",
-                           "xform_viewport",
-                           "drawbuffer_none"}) {
-    const scene* s = scene_find(name);
-    EXPECT_NE(s, nullptr) << name;
-    if (s) out.push_back(s);
-  }
-  return out;
-}
-
-std::string scene_name(const testing::TestParamInfo<const scene*>& info) {
-  return info.param->name;
+  return scenes_named({"light_spot_cutoff",
+                       "light_two_sided",
+                       "shade_smooth",
+                       "prim_triangle_fan",
+                       "prim_line_loop",
+                       "clip_near",
+                       "clip_behind_eye",
+                       "depth_funcs",
+                       "cull_face",
+                       "accum_mult_add",
+                       "lists_nested",
+                       "lists_bitmap_text",
+                       "arrays_draw_elements_interleaved",
+                       "buffers_vbo_interleaved",
+                       "bitmap_text",
+                       "bitmap_raster_lit",
+                       "eval_map2_lit_fill",
+                       "glu_sphere_smooth",
+                       "readback_rgba",
+                       "xform_viewport",
+                       "drawbuffer_none"});
 }
 
 class DoubleBufferedWindow : public testing::TestWithParam<const scene*> {};
